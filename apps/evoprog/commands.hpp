@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "evoprog/programmer/cluster.hpp"
+#include "evoprog/programmer/programmer.hpp"
 #include "evoprog/scenario/scenario.hpp"
 
 namespace evoprog::cli {
@@ -24,7 +25,9 @@ struct EvolveArgs {
   std::string preset, preset_seeds;
   int missions = 1;
   std::string budget = "0", expected_time = "10ms";
-  int generations = 30, threads = 0, cluster = 20, repeats = 2, final_repeats = 30;
+  int generations = 30, threads = 0, cluster = 20, repeats = 2;
+  int final_repeats = ProgrammerOptions{}.final_repeats, final_candidates = ProgrammerOptions{}.final_candidates;
+  int resample_top = ProgrammerOptions{}.resample_top, resample_rounds = ProgrammerOptions{}.resample_rounds;
   std::uint64_t seed = 1;
   double w1 = 0.9, w2 = 0.1;
   std::string time = "model", onboard = "ga";

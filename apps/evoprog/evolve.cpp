@@ -140,6 +140,12 @@ ProgrammerOptions build_options(const EvolveArgs& a) {
   if (a.repeats < 1) throw ConfigError(fmt::format("--repeats {}: at least one run per genome", a.repeats));
   if (a.final_repeats < 1)
     throw ConfigError(fmt::format("--final-repeats {}: at least one run to re-score the best", a.final_repeats));
+  if (a.final_candidates < 1)
+    throw ConfigError(
+        fmt::format("--final-candidates {}: at least one genome to re-score at the end", a.final_candidates));
+  if (a.resample_top < 0) throw ConfigError(fmt::format("--resample-top {}: must be 0 or more", a.resample_top));
+  if (a.resample_rounds < 0)
+    throw ConfigError(fmt::format("--resample-rounds {}: must be 0 or more", a.resample_rounds));
   if (a.threads < 0) throw ConfigError(fmt::format("--threads {}: must be 0 (all cores) or more", a.threads));
   if (a.missions < 1) throw ConfigError(fmt::format("--missions {}: at least one mission per scenario", a.missions));
   if (a.checkpoint_every < 1)
@@ -160,6 +166,9 @@ ProgrammerOptions build_options(const EvolveArgs& a) {
   o.w2 = a.w2;
   o.repeats = a.repeats;
   o.final_repeats = a.final_repeats;
+  o.final_candidates = a.final_candidates;
+  o.resample_top = a.resample_top;
+  o.resample_rounds = a.resample_rounds;
   o.time = parse_time_mode(a.time, "--time");
   o.seed = a.seed;
   o.onboard = resolve_onboard(a.onboard).first;
@@ -297,7 +306,15 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
   sub.add_option("--seed", a.seed, "Master seed of the evolution")->capture_default_str();
   sub.add_option("--cluster", a.cluster, "Genomes in the software cluster")->capture_default_str();
   sub.add_option("--repeats", a.repeats, "Planning runs per genome and mission")->capture_default_str();
-  sub.add_option("--final-repeats", a.final_repeats, "Fresh seeds per mission to re-score the best genome")
+  sub.add_option("--final-repeats", a.final_repeats, "Fresh seeds per mission to re-score the best genomes")
+      ->capture_default_str();
+  sub.add_option("--final-candidates", a.final_candidates,
+                 "How many of the best genomes are re-scored on fresh seeds; the best of them is reported")
+      ->capture_default_str();
+  sub.add_option("--resample-top", a.resample_top,
+                 "Each generation, this many of the best genomes get more runs (0 = never)")
+      ->capture_default_str();
+  sub.add_option("--resample-rounds", a.resample_rounds, "At most this many extra blocks of --repeats runs per genome")
       ->capture_default_str();
   sub.add_option("--expected-time", a.expected_time, "E_t, the expected running time of a planner (e.g. 10ms)")
       ->capture_default_str();
@@ -366,7 +383,7 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   // The result, robust against luck: the four best genomes of the evolution
   // are re-scored on fresh seeds and the best of them is reported (collective:
   // every rank takes part).
-  const auto [best, rescored] = prog.finalize(4, opt.final_repeats);
+  const auto [best, rescored] = prog.finalize(opt.final_candidates, opt.final_repeats);
   GenomeScore original_rescored;
   if (adapt) original_rescored = prog.rescore(opt.onboard, opt.final_repeats);
   if (!lead) return 0;

@@ -124,6 +124,22 @@ GenomeScore aggregate_runs(const std::vector<RunOutcome>& runs, const Programmer
   return s;
 }
 
+GenomeScore merge_scores(const GenomeScore& a, const GenomeScore& b, const ProgrammerOptions& opt) {
+  if (a.runs == 0) return b;
+  if (b.runs == 0) return a;
+  GenomeScore s;
+  s.runs = a.runs + b.runs;
+  const double wa = static_cast<double>(a.runs) / s.runs, wb = static_cast<double>(b.runs) / s.runs;
+  s.fitness = wa * a.fitness + wb * b.fitness;
+  s.raw_fitness = wa * a.raw_fitness + wb * b.raw_fitness;
+  s.violation = wa * a.violation + wb * b.violation;
+  s.success = wa * a.success + wb * b.success;
+  s.time_s = wa * a.time_s + wb * b.time_s;
+  s.evaluations = a.evaluations + b.evaluations;
+  s.f_ep = f_ep(s.fitness, s.time_s, opt);
+  return s;
+}
+
 double estimated_cost(std::uint64_t genome) {
   const PlannerSpec s = decode(genome);
   const double per = std::array{10.0, 5.0, 2.0, 1.0}[static_cast<int>(s.control_points) & 3];
@@ -174,6 +190,9 @@ Programmer::Programmer(ProgrammerOptions opt, GenomeEvaluator& evaluator)
     throw ConfigError(
         fmt::format("weights W1 = {}, W2 = {}: they must be non-negative and sum to 1", opt_.w1, opt_.w2));
   if (opt_.repeats < 1) throw ConfigError(fmt::format("repeats {}: at least one run per genome", opt_.repeats));
+  if (opt_.resample_top < 0 || opt_.resample_rounds < 0)
+    throw ConfigError(
+        fmt::format("resample top {}, rounds {}: must be 0 or more", opt_.resample_top, opt_.resample_rounds));
   if (opt_.generations <= 0 && !(opt_.budget_s > 0))
     throw ConfigError("give a number of generations or a time budget, or both");
   t0_ = wall_now();
@@ -203,13 +222,57 @@ void Programmer::score_cluster() {
     cache_[todo[i]] = got[i];
     evaluations_ += got[i].evaluations;
   }
+  resample();
   scores_.clear();
   for (std::uint64_t g : cluster_) scores_.push_back(cache_.at(g));
-  for (std::size_t i = 0; i < cluster_.size(); ++i)
-    if (best_score_.runs == 0 || scores_[i].f_ep > best_score_.f_ep) {
-      best_ = cluster_[i];
-      best_score_ = scores_[i];
+  // The best so far over every genome scored (resampling may have lowered
+  // the score of the former best); of equal scores, the one of more runs.
+  best_score_ = GenomeScore{};
+  for (const auto& [g, sc] : cache_)
+    if (best_score_.runs == 0 || sc.f_ep > best_score_.f_ep ||
+        (sc.f_ep == best_score_.f_ep && sc.runs > best_score_.runs)) {
+      best_ = g;
+      best_score_ = sc;
     }
+}
+
+void Programmer::resample() {
+  // Noisy fitness: a genome scored on `repeats` seeds may rank first by luck
+  // (a fast planner that succeeded on both of its seeds). Each round, the
+  // cluster's `resample_top` best distinct genomes that have fewer than
+  // (1 + resample_rounds)·repeats runs per mission get one more block of
+  // `repeats` runs, on seeds of that block, and their scores are merged; the
+  // ranking is then taken again. A lucky genome falls back after a round or
+  // two; a robust one keeps its place with a score of many seeds. Seeds depend
+  // only on (seed, genome, block), so scores stay scheduling-independent.
+  if (opt_.resample_top <= 0 || opt_.resample_rounds <= 0) return;
+  // Runs of one block: every genome has its first block, so the fewest runs in the cache.
+  int per_block = 0;
+  for (const auto& [g, sc] : cache_) per_block = per_block == 0 ? sc.runs : std::min(per_block, sc.runs);
+  if (per_block <= 0) return;
+  for (int round = 0; round < opt_.resample_rounds; ++round) {
+    std::vector<std::uint64_t> distinct;
+    for (std::uint64_t g : cluster_)
+      if (std::find(distinct.begin(), distinct.end(), g) == distinct.end()) distinct.push_back(g);
+    std::stable_sort(distinct.begin(), distinct.end(),
+                     [&](std::uint64_t a, std::uint64_t b) { return cache_.at(a).f_ep > cache_.at(b).f_ep; });
+    if (static_cast<int>(distinct.size()) > opt_.resample_top) distinct.resize(opt_.resample_top);
+    // Genomes by their next block (block 0 is the first scoring).
+    std::map<int, std::vector<std::uint64_t>> by_block;
+    for (std::uint64_t g : distinct) {
+      const int block = cache_.at(g).runs / per_block;
+      if (block <= opt_.resample_rounds) by_block[block].push_back(g);
+    }
+    if (by_block.empty()) return;
+    for (const auto& [block, genomes] : by_block) {
+      std::vector<GenomeScore> got;
+      eval_.evaluate(genomes, resample_seed(block), opt_.repeats, got);
+      for (std::size_t i = 0; i < genomes.size(); ++i) {
+        cache_[genomes[i]] = merge_scores(cache_.at(genomes[i]), got[i], opt_);
+        evaluations_ += got[i].evaluations;
+      }
+    }
+  }
 }
 
 void Programmer::record() {
@@ -296,7 +359,7 @@ GenomeScore Programmer::rescore(std::uint64_t genome, int repeats) {
   return out.at(0);
 }
 
-std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats) {
+std::vector<std::uint64_t> Programmer::top_genomes(int k) const {
   std::vector<std::pair<std::uint64_t, GenomeScore>> all(cache_.begin(), cache_.end());
   std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.second.f_ep > b.second.f_ep; });
   std::vector<std::uint64_t> top;
@@ -304,6 +367,15 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats) {
     if (static_cast<int>(top.size()) >= std::max(1, k)) break;
     top.push_back(g);
   }
+  return top;
+}
+
+std::uint64_t Programmer::resample_seed(int block) const {
+  return block == 0 ? opt_.seed : derive_seed(opt_.seed, {0x52534D50ULL, static_cast<std::uint64_t>(block)});
+}
+
+std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats) {
+  const std::vector<std::uint64_t> top = top_genomes(k);
   std::vector<GenomeScore> fresh;
   eval_.evaluate(top, rescore_seed(), repeats, fresh);
   std::size_t best = 0;
@@ -336,6 +408,7 @@ std::string Programmer::save_state() const {
   j["seed"] = opt_.seed;
   j["cluster_size"] = opt_.cluster;
   j["repeats"] = opt_.repeats;
+  j["resample"] = {opt_.resample_top, opt_.resample_rounds};
   j["onboard"] = genome_to_hex(opt_.onboard);
   j["generation"] = generation_;
   j["rng"] = rng_.state();
@@ -363,10 +436,11 @@ void Programmer::load_state(const std::string& text) {
     j = nlohmann::json::parse(text);
     if (j.value("kind", "") != "evoprog-checkpoint") throw ConfigError("not an evoprog checkpoint");
     if (j.at("seed").get<std::uint64_t>() != opt_.seed || j.at("cluster_size").get<int>() != opt_.cluster ||
-        j.at("repeats").get<int>() != opt_.repeats || parse_genome(j.at("onboard")) != opt_.onboard)
+        j.at("repeats").get<int>() != opt_.repeats || parse_genome(j.at("onboard")) != opt_.onboard ||
+        j.at("resample") != nlohmann::json{opt_.resample_top, opt_.resample_rounds})
       throw ConfigError(
-          "the checkpoint was written by an evolution with other settings (seed, cluster, repeats or on-board "
-          "genome); resume with the same settings");
+          "the checkpoint was written by an evolution with other settings (seed, cluster, repeats, resampling or "
+          "on-board genome); resume with the same settings");
     generation_ = j.at("generation");
     rng_.set_state(j.at("rng").get<std::array<std::uint64_t, 6>>());
     cluster_.clear();

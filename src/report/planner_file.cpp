@@ -33,6 +33,9 @@ json options_to_json(const ProgrammerOptions& o) {
           {"w2", o.w2},
           {"repeats", o.repeats},
           {"final_repeats", o.final_repeats},
+          {"final_candidates", o.final_candidates},
+          {"resample_top", o.resample_top},
+          {"resample_rounds", o.resample_rounds},
           {"crossover_rate", o.crossover_rate},
           {"mutation_rate", o.mutation_rate},
           {"elites", o.elites},
@@ -136,6 +139,9 @@ ProgrammerOptions read_options(const Reader& r) {
     r.fail("w2", fmt::format("W1 = {}, W2 = {}: they must be non-negative and sum to 1", o.w1, o.w2));
   o.repeats = r.small("repeats", 1);
   o.final_repeats = r.small("final_repeats", 0);
+  o.final_candidates = r.small("final_candidates", 1);
+  o.resample_top = r.small("resample_top", 0);
+  o.resample_rounds = r.small("resample_rounds", 0);
   o.crossover_rate = r.number("crossover_rate");
   o.mutation_rate = r.number("mutation_rate");
   o.elites = r.small("elites", 0);

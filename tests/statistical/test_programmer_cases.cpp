@@ -51,7 +51,7 @@ TEST(StatisticalProgrammer, EvolvedBeatsTheOnBoardGa) {
     auto ev = make_thread_evaluator({cost}, o, 0);
     Programmer ep(o, *ev);
     ep.run();
-    const auto [best, fresh] = ep.finalize(4, 30);
+    const auto [best, fresh] = ep.finalize(o.final_candidates, 30);
     const Rate ga = plan_30(find_planner("ga").spec, cost);
     const Rate evolved = plan_30(decode(best), cost, run_limit(o), run_clock(o));
     fmt::print("| {} | {} | {:.2f} | {:.1f} | {} | {:.2f} | {:.1f} | {} | {} |\n", name, ga.success * 100 / 30,

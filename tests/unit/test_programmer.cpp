@@ -123,7 +123,91 @@ TEST(Programmer, ResumedFromAStateEndsWithTheSameGenome) {
   other.seed = 12;
   Programmer wrong(other, *ev);
   EXPECT_THROW(wrong.load_state(state), ConfigError);
+  other = o;
+  other.resample_rounds = o.resample_rounds + 1;
+  Programmer other_resampling(other, *ev);
+  EXPECT_THROW(other_resampling.load_state(state), ConfigError);
   EXPECT_THROW(wrong.load_state("{not json"), InputError);
+}
+
+RunOutcome outcome(double fitness, double climb, bool success, double time_s, long evaluations) {
+  RunOutcome r;
+  r.eval.fitness = fitness;
+  r.eval.g.climb = climb;
+  r.eval.success = success;
+  r.time_s = time_s;
+  r.evaluations = evaluations;
+  return r;
+}
+
+TEST(Programmer, MergedScoresEqualTheScoreOfAllRuns) {
+  ProgrammerOptions o;
+  const std::vector<RunOutcome> a{outcome(2.0, 0.0, true, 0.004, 100), outcome(3.0, 0.5, false, 0.006, 200)};
+  const std::vector<RunOutcome> b{outcome(1.5, 0.0, true, 0.010, 300)};
+  std::vector<RunOutcome> all = a;
+  all.insert(all.end(), b.begin(), b.end());
+  const GenomeScore m = merge_scores(aggregate_runs(a, o), aggregate_runs(b, o), o);
+  const GenomeScore w = aggregate_runs(all, o);
+  EXPECT_EQ(m.runs, 3);
+  EXPECT_EQ(m.evaluations, 600);
+  EXPECT_NEAR(m.success, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(m.fitness, w.fitness, 1e-12);
+  EXPECT_NEAR(m.raw_fitness, w.raw_fitness, 1e-12);
+  EXPECT_NEAR(m.violation, w.violation, 1e-12);
+  EXPECT_NEAR(m.time_s, w.time_s, 1e-12);
+  EXPECT_NEAR(m.f_ep, w.f_ep, 1e-12);
+  EXPECT_EQ(merge_scores(GenomeScore{}, w, o).f_ep, w.f_ep);
+}
+
+/// Scores without planning: genome 1 is lucky (a perfect score on the seeds
+/// of its first block, a failure on every other block); every other genome
+/// scores the same middling F on any seeds.
+class LuckEvaluator final : public GenomeEvaluator {
+ public:
+  explicit LuckEvaluator(ProgrammerOptions o) : opt_(o) {}
+  void evaluate(const std::vector<std::uint64_t>& genomes, std::uint64_t seed_base, int repeats,
+                std::vector<GenomeScore>& out) override {
+    out.clear();
+    for (std::uint64_t g : genomes) {
+      const bool lucky_block = g == 1 && seed_base == opt_.seed;
+      std::vector<RunOutcome> runs;
+      for (int r = 0; r < repeats; ++r)
+        runs.push_back(g == 1 ? outcome(lucky_block ? 1.0 : 4.0, 0, lucky_block, 0.001, 10)
+                              : outcome(3.0, 0, true, 0.001, 10));
+      out.push_back(aggregate_runs(runs, opt_));
+      ++calls;
+    }
+  }
+  std::string name() const override { return "luck"; }
+  int calls = 0;
+
+ private:
+  ProgrammerOptions opt_;
+};
+
+TEST(Programmer, ResamplingUnmasksALuckyGenome) {
+  ProgrammerOptions o = small();
+  o.onboard = 1;
+  o.resample_top = 2, o.resample_rounds = 3;
+  LuckEvaluator ev(o);
+  Programmer p(o, ev);
+  p.start();
+  // Its first block made genome 1 the best; one more block showed its failures.
+  EXPECT_NE(p.best(), 1u);
+  EXPECT_LT(p.score_of(1).success, 1.0);
+  EXPECT_EQ(p.score_of(1).runs, 2 * o.repeats);
+  // The best genome holds its place over all its blocks: 1 + 3 rounds.
+  EXPECT_EQ(p.score_of(p.best()).runs, 4 * o.repeats);
+  EXPECT_NEAR(p.best_score().fitness, 3.0, 1e-12);
+  // Without resampling the lucky genome is reported.
+  ProgrammerOptions no = o;
+  no.resample_top = 0;
+  LuckEvaluator ev0(no);
+  Programmer p0(no, ev0);
+  p0.start();
+  EXPECT_EQ(p0.best(), 1u);
+  EXPECT_EQ(p0.score_of(1).runs, o.repeats);
+  EXPECT_LT(ev0.calls, ev.calls);
 }
 
 TEST(Programmer, BadSettingsAreClearErrors) {
@@ -136,6 +220,9 @@ TEST(Programmer, BadSettingsAreClearErrors) {
   EXPECT_THROW(Programmer(o, *ev), ConfigError);
   o = small();
   o.expected_time_s = 0;
+  EXPECT_THROW(Programmer(o, *ev), ConfigError);
+  o = small();
+  o.resample_rounds = -1;
   EXPECT_THROW(Programmer(o, *ev), ConfigError);
 }
 

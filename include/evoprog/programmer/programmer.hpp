@@ -31,6 +31,9 @@ struct ProgrammerOptions {
   double w1 = 0.9, w2 = 0.1;        ///< W1, W2 of eq. `F_EP` (W1 + W2 = 1)
   int repeats = 2;                  ///< planning runs (seeds) per genome and mission
   int final_repeats = 30;           ///< fresh seeds per mission for re-scoring the best genomes
+  int final_candidates = 16;        ///< how many of the best genomes are re-scored on fresh seeds
+  int resample_top = 4;             ///< each generation, the cluster's best genomes get more runs (0 = never)
+  int resample_rounds = 4;          ///< at most this many extra blocks of `repeats` runs per genome
   double crossover_rate = 0.9;      ///< per pair, uniform crossover over the genome's fields
   double mutation_rate = 1.0 / 64;  ///< per bit
   int elites = 1;                   ///< best genomes copied unchanged
@@ -105,6 +108,10 @@ StopCondition run_limit(const ProgrammerOptions& opt);
 /// The clock of planner runs: the model clock in Model time, else the wall clock.
 ClockKind run_clock(const ProgrammerOptions& opt);
 
+/// The score of a genome over the runs of both `a` and `b` (run-weighted means,
+/// summed evaluations, F_EP recomputed): how resampled runs join a score.
+GenomeScore merge_scores(const GenomeScore& a, const GenomeScore& b, const ProgrammerOptions& opt);
+
 /// Eq. `F_EP`: 1 / (W1·F + W2·F_t/E_t).
 double f_ep(double fitness, double time_s, const ProgrammerOptions& opt);
 
@@ -164,10 +171,15 @@ class Programmer {
   /// ever scored are re-scored on `repeats` fresh seeds, and the best by the
   /// re-scored F_EP wins. Returns it with its fresh score.
   std::pair<std::uint64_t, GenomeScore> finalize(int k, int repeats);
+  /// The `k` best distinct genomes ever scored, by their evolution F_EP.
+  std::vector<std::uint64_t> top_genomes(int k) const;
   /// The evolution's score of a genome scored before (throws if it was not).
   const GenomeScore& score_of(std::uint64_t genome) const { return cache_.at(genome); }
   /// The seed base of the re-scoring on fresh seeds (never used by the evolution).
   std::uint64_t rescore_seed() const { return derive_seed(opt_.seed, {0x46524553ULL}); }
+  /// The seed base of a genome's block of runs: block 0 is its first scoring
+  /// (the master seed), blocks 1.. are the resampling rounds.
+  std::uint64_t resample_seed(int block) const;
   long evaluations() const { return evaluations_; }
 
   /// The whole state as JSON text, and back (checkpoints).
@@ -176,6 +188,7 @@ class Programmer {
 
  private:
   void score_cluster();
+  void resample();
   void record();
   ProgrammerOptions opt_;
   GenomeEvaluator& eval_;
