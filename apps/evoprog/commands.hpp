@@ -22,7 +22,8 @@ std::string describe(const Scenario& s);
 /// The flags of `evolve` and `adapt`.
 struct EvolveArgs {
   std::vector<std::string> scenarios;
-  std::string preset, preset_seeds;
+  std::vector<std::string> presets;
+  std::string preset_seeds;
   int missions = 1;
   std::string budget = "0", expected_time = "10ms";
   int generations = 30, threads = 0, cluster = 20, repeats = 2;

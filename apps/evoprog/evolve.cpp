@@ -108,12 +108,13 @@ Missions build_missions(const EvolveArgs& a) {
     m.scenarios.push_back(std::make_shared<const Scenario>(load_scenario(f)));
     m.refs.push_back({m.scenarios.back()->name, f});
   }
-  if (!a.preset.empty()) {
+  if (!a.presets.empty()) {
     const auto [lo, hi] = parse_seed_range(a.preset_seeds.empty() ? "1" : a.preset_seeds);
-    for (std::uint64_t s = lo; s <= hi; ++s) {
-      m.scenarios.push_back(std::make_shared<const Scenario>(generate_preset(a.preset, s)));
-      m.refs.push_back({m.scenarios.back()->name, fmt::format("preset {} seed {}", a.preset, s)});
-    }
+    for (const std::string& preset : a.presets)
+      for (std::uint64_t s = lo; s <= hi; ++s) {
+        m.scenarios.push_back(std::make_shared<const Scenario>(generate_preset(preset, s)));
+        m.refs.push_back({m.scenarios.back()->name, fmt::format("preset {} seed {}", preset, s)});
+      }
   } else if (!a.preset_seeds.empty()) {
     throw ConfigError(fmt::format("--preset-seeds {}: give --preset NAME too", a.preset_seeds));
   }
@@ -295,8 +296,9 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
     sub.add_option("scenario", a.scenarios, "Scenario file (format 1); the built-in default without")->expected(0, 1);
   } else {
     sub.add_option("scenario", a.scenarios, "Scenario files (format 1); each is one mission");
-    sub.add_option("--preset", a.preset, "Generate the scenarios from this preset (see evoprog scenario --list)");
-    sub.add_option("--preset-seeds", a.preset_seeds, "Seeds of the preset, A-B (e.g. 1-50); default 1");
+    sub.add_option("--preset", a.presets,
+                   "Generate the scenarios from this preset (see evoprog scenario --list); may be repeated");
+    sub.add_option("--preset-seeds", a.preset_seeds, "Seeds of each preset, A-B (e.g. 1-50); default 1");
   }
   sub.add_option("--missions", a.missions, "Missions per scenario: its own start/goal plus K-1 random pairs")
       ->capture_default_str();

@@ -70,7 +70,20 @@ bad "plot format" "--plot $tmp/c.jpg" "unknown plot format"
 bad "resume without checkpoint" "--resume" "--checkpoint"
 bad "resume missing file" "--resume --checkpoint $tmp/none-ck.json" "none-ck.json"
 bad "preset seeds" "--preset dense --preset-seeds 5-2" "--preset-seeds 5-2"
+bad "final candidates" "--final-candidates 0" "--final-candidates 0"
+bad "resample top" "--resample-top -1" "--resample-top -1"
 [ ! -e "$tmp/c.jpg" ] || { echo "FAIL wrote c.jpg"; fail=1; }
+
+# Several presets: every preset with every seed of the range, in that order.
+check "evolve two presets" "$ep evolve --preset case1 --preset case2 --preset-seeds 7-8 --generations 1 --cluster 2 --repeats 1 --final-repeats 1 --final-candidates 1 --resample-top 0 -q --output $tmp/presets.json"
+python3 - "$tmp/presets.json" <<'PY' || fail=1
+import json, sys
+p = json.load(open(sys.argv[1]))
+src = [s["source"] for s in p["scenarios"]]
+want = ["preset case1 seed 7", "preset case1 seed 8", "preset case2 seed 7", "preset case2 seed 8"]
+if src != want or p["missions"] != 4 or p["options"]["resample_top"] != 0 or p["options"]["final_candidates"] != 1:
+    print("FAIL presets planner.json", src, p["missions"], p["options"]); sys.exit(1)
+PY
 
 # adapt: the comparison table.
 check "adapt" "$ep adapt --generations 2 --cluster 4 --repeats 1 --final-repeats 2 --seed 5 --output $tmp/adapt.json --map $tmp/adapt.svg"

@@ -2,7 +2,8 @@
 // each of case1..case4 (scenario seed 1) EP evolves for at most 60 s from the
 // on-board GA; then the evolved planner and the GA plan the case's mission on
 // 30 fresh seeds. The issue's bar: the evolved success rate is at least the
-// GA's and at least 90 %. The measured table is in docs/results.md.
+// GA's and at least 90 %. The measured table is in docs/results.md. Then the
+// effect of resampling on case3.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -61,6 +62,46 @@ TEST(StatisticalProgrammer, EvolvedBeatsTheOnBoardGa) {
     EXPECT_GE(evolved.success, ga.success) << name;
     EXPECT_GE(evolved.success, 27) << name << ": at least 90 % of 30";
   }
+}
+
+// Resampling the best genomes (docs/programmer.md, "Resampling of the
+// best"): on case3, where fast planners with 70-85 % success are common, the
+// eight best genomes of a 60 s evolution are planned on 60 fresh seeds, with
+// and without resampling. Without it the leaders are lucky genomes; with it
+// the evolution's ranking is one of planners that succeed on fresh seeds.
+TEST(StatisticalProgrammer, ResampledLeadersSucceedOnFreshSeeds) {
+  auto sc = std::make_shared<const Scenario>(generate_preset("case3", 1));
+  auto cost = std::make_shared<const PaperCost>(std::make_shared<const Mission>(sc));
+  double mean_fresh[2] = {0, 0};
+  for (int resample : {0, 1}) {
+    ProgrammerOptions o;
+    o.cluster = 16;
+    o.generations = 40;
+    o.budget_s = 60;
+    o.repeats = 2;
+    o.seed = 1;
+    o.onboard = encode(find_planner("ga").spec);
+    if (!resample) o.resample_top = 0;
+    auto ev = make_thread_evaluator({cost}, o, 0);
+    Programmer ep(o, *ev);
+    ep.run();
+    const std::vector<std::uint64_t> top = ep.top_genomes(8);
+    std::vector<GenomeScore> fresh;
+    ev->evaluate(top, derive_seed(0x46524553ULL, {60}), 60, fresh);
+    fmt::print("resampling {} ({} generations): | genome | evolution runs | evolution SR % | fresh SR % (60) |\n",
+               resample ? "on" : "off", ep.generation());
+    for (std::size_t i = 0; i < top.size(); ++i) {
+      const GenomeScore& s = ep.score_of(top[i]);
+      fmt::print("| {} | {} | {:.0f} | {:.0f} |\n", genome_to_hex(top[i]), s.runs, 100 * s.success,
+                 100 * fresh[i].success);
+      mean_fresh[resample] += fresh[i].success / static_cast<double>(top.size());
+      if (resample) {
+        EXPECT_GE(fresh[i].success, 0.8) << genome_to_hex(top[i]);
+      }
+    }
+    std::fflush(stdout);
+  }
+  EXPECT_GT(mean_fresh[1], mean_fresh[0]);
 }
 
 }  // namespace
