@@ -36,19 +36,26 @@ Rate plan_30(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost, Sto
   return r;
 }
 
+/// The evolution of these tests: a cluster of 16, 2 runs per genome, at most
+/// 40 generations and 60 s, seed 1, from the on-board GA.
+ProgrammerOptions case_options() {
+  ProgrammerOptions o;
+  o.cluster = 16;
+  o.generations = 40;
+  o.budget_s = 60;
+  o.repeats = 2;
+  o.seed = 1;
+  o.onboard = encode(find_planner("ga").spec);
+  return o;
+}
+
 TEST(StatisticalProgrammer, EvolvedBeatsTheOnBoardGa) {
   fmt::print("| case | GA SR % | GA AF | GA AT ms | EP SR % | EP AF | EP AT ms | generations | evolved genome |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"case1", "case2", "case3", "case4"}) {
     auto sc = std::make_shared<const Scenario>(generate_preset(name, 1));
     auto cost = std::make_shared<const PaperCost>(std::make_shared<const Mission>(sc));
-    ProgrammerOptions o;
-    o.cluster = 16;
-    o.generations = 40;
-    o.budget_s = 60;
-    o.repeats = 2;
-    o.seed = 1;
-    o.onboard = encode(find_planner("ga").spec);
+    const ProgrammerOptions o = case_options();
     auto ev = make_thread_evaluator({cost}, o, 0);
     Programmer ep(o, *ev);
     ep.run();
@@ -74,13 +81,7 @@ TEST(StatisticalProgrammer, ResampledLeadersSucceedOnFreshSeeds) {
   auto cost = std::make_shared<const PaperCost>(std::make_shared<const Mission>(sc));
   double mean_fresh[2] = {0, 0};
   for (int resample : {0, 1}) {
-    ProgrammerOptions o;
-    o.cluster = 16;
-    o.generations = 40;
-    o.budget_s = 60;
-    o.repeats = 2;
-    o.seed = 1;
-    o.onboard = encode(find_planner("ga").spec);
+    ProgrammerOptions o = case_options();
     if (!resample) o.resample_top = 0;
     auto ev = make_thread_evaluator({cost}, o, 0);
     Programmer ep(o, *ev);
