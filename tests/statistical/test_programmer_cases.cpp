@@ -100,6 +100,20 @@ TEST(StatisticalProgrammer, ResampledLeadersSucceedOnFreshSeeds) {
         EXPECT_GE(fresh[i].success, 0.8) << genome_to_hex(top[i]);
       }
     }
+    if (resample) {
+      // What reporting only planners within E_t would give (docs/programmer.md,
+      // "Later stage"): the best four of them on the same fresh seeds.
+      std::vector<std::uint64_t> within;
+      for (std::uint64_t g : ep.top_genomes(1 << 20))
+        if (ep.score_of(g).time_s <= o.expected_time_s && within.size() < 4) within.push_back(g);
+      std::vector<GenomeScore> fast;
+      ev->evaluate(within, derive_seed(0x46524553ULL, {60}), 60, fast);
+      fmt::print("best genomes within E_t = {} ms: | genome | F_t ms | evolution SR % | fresh SR % (60) |\n",
+                 o.expected_time_s * 1e3);
+      for (std::size_t i = 0; i < within.size(); ++i)
+        fmt::print("| {} | {:.1f} | {:.0f} | {:.0f} |\n", genome_to_hex(within[i]), ep.score_of(within[i]).time_s * 1e3,
+                   100 * ep.score_of(within[i]).success, 100 * fast[i].success);
+    }
     std::fflush(stdout);
   }
   EXPECT_GT(mean_fresh[1], mean_fresh[0]);
