@@ -66,20 +66,24 @@ class MpiEvaluator final : public GenomeEvaluator {
   MpiEvaluator(std::unique_ptr<GenomeEvaluator> local, int rank, int size)
       : local_(std::move(local)), rank_(rank), size_(size) {}
 
-  void evaluate(const std::vector<std::uint64_t>& g, std::uint64_t seed, int repeats,
+  using GenomeEvaluator::evaluate;
+  void evaluate(const std::vector<std::uint64_t>& g, const std::vector<std::uint64_t>& seeds, int repeats,
                 std::vector<GenomeScore>& out) override {
     const std::size_t n = g.size(), size = static_cast<std::size_t>(size_);
     if (n * kScoreDoubles > static_cast<std::size_t>(std::numeric_limits<int>::max()))
       throw Error(fmt::format("a batch of {} genomes is too large for one MPI gather", n));
     auto share = [&](std::size_t r) { return r < n ? (n - r + size - 1) / size : std::size_t{0}; };
-    std::vector<std::uint64_t> mine;
-    for (std::size_t i = static_cast<std::size_t>(rank_); i < n; i += size) mine.push_back(g[i]);
+    std::vector<std::uint64_t> mine, my_seeds;
+    for (std::size_t i = static_cast<std::size_t>(rank_); i < n; i += size) {
+      mine.push_back(g[i]);
+      my_seeds.push_back(seeds.at(i));
+    }
     std::vector<GenomeScore> scored;
     // An error on one rank must not leave the others waiting in the gather:
     // the ranks agree on it first, and every rank throws.
     std::exception_ptr error;
     try {
-      if (!mine.empty()) local_->evaluate(mine, seed, repeats, scored);
+      if (!mine.empty()) local_->evaluate(mine, my_seeds, repeats, scored);
     } catch (...) {
       error = std::current_exception();
     }

@@ -161,10 +161,11 @@ class SerialEvaluator final : public GenomeEvaluator {
  public:
   SerialEvaluator(std::vector<std::shared_ptr<const CostModel>> m, ProgrammerOptions o)
       : missions_(std::move(m)), opt_(o) {}
-  void evaluate(const std::vector<std::uint64_t>& g, std::uint64_t seed, int repeats,
+  using GenomeEvaluator::evaluate;
+  void evaluate(const std::vector<std::uint64_t>& g, const std::vector<std::uint64_t>& seeds, int repeats,
                 std::vector<GenomeScore>& out) override {
     out.resize(g.size());
-    for (std::size_t i = 0; i < g.size(); ++i) out[i] = score_genome(g[i], missions_, seed, repeats, opt_);
+    for (std::size_t i = 0; i < g.size(); ++i) out[i] = score_genome(g[i], missions_, seeds.at(i), repeats, opt_);
   }
   std::string name() const override { return "serial"; }
 
@@ -257,20 +258,20 @@ void Programmer::resample() {
     std::stable_sort(distinct.begin(), distinct.end(),
                      [&](std::uint64_t a, std::uint64_t b) { return cache_.at(a).f_ep > cache_.at(b).f_ep; });
     if (static_cast<int>(distinct.size()) > opt_.resample_top) distinct.resize(opt_.resample_top);
-    // Genomes by their next block (block 0 is the first scoring).
-    std::map<int, std::vector<std::uint64_t>> by_block;
+    // Each genome's next block (block 0 is its first scoring); one batch.
+    std::vector<std::uint64_t> genomes, seeds;
     for (std::uint64_t g : distinct) {
       const int block = cache_.at(g).runs / per_block;
-      if (block <= opt_.resample_rounds) by_block[block].push_back(g);
+      if (block > opt_.resample_rounds) continue;
+      genomes.push_back(g);
+      seeds.push_back(resample_seed(block));
     }
-    if (by_block.empty()) return;
-    for (const auto& [block, genomes] : by_block) {
-      std::vector<GenomeScore> got;
-      eval_.evaluate(genomes, resample_seed(block), opt_.repeats, got);
-      for (std::size_t i = 0; i < genomes.size(); ++i) {
-        cache_[genomes[i]] = merge_scores(cache_.at(genomes[i]), got[i], opt_);
-        evaluations_ += got[i].evaluations;
-      }
+    if (genomes.empty()) return;
+    std::vector<GenomeScore> got;
+    eval_.evaluate(genomes, seeds, opt_.repeats, got);
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      cache_[genomes[i]] = merge_scores(cache_.at(genomes[i]), got[i], opt_);
+      evaluations_ += got[i].evaluations;
     }
   }
 }

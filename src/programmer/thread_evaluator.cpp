@@ -18,7 +18,8 @@ class ThreadEvaluator final : public GenomeEvaluator {
  public:
   ThreadEvaluator(std::vector<std::shared_ptr<const CostModel>> m, ProgrammerOptions o, int threads)
       : missions_(std::move(m)), opt_(o), arena_(threads > 0 ? threads : tbb::task_arena::automatic) {}
-  void evaluate(const std::vector<std::uint64_t>& g, std::uint64_t seed, int repeats,
+  using GenomeEvaluator::evaluate;
+  void evaluate(const std::vector<std::uint64_t>& g, const std::vector<std::uint64_t>& seeds, int repeats,
                 std::vector<GenomeScore>& out) override {
     // One job per (genome, mission, repetition), the largest first, so that a
     // few heavy genomes do not leave a core idle at the end of the batch; each
@@ -40,7 +41,7 @@ class ThreadEvaluator final : public GenomeEvaluator {
               const std::size_t j = order[q], i = j / per, rest = j % per;
               const int k = static_cast<int>(rest / static_cast<std::size_t>(repeats));
               const int r = static_cast<int>(rest % static_cast<std::size_t>(repeats));
-              runs[j] = run_genome(g[i], missions_[k], k, seed, r, opt_);
+              runs[j] = run_genome(g[i], missions_[k], k, seeds.at(i), r, opt_);
             }
           },
           tbb::simple_partitioner());

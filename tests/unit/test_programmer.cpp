@@ -165,11 +165,13 @@ TEST(Programmer, MergedScoresEqualTheScoreOfAllRuns) {
 class LuckEvaluator final : public GenomeEvaluator {
  public:
   explicit LuckEvaluator(ProgrammerOptions o) : opt_(o) {}
-  void evaluate(const std::vector<std::uint64_t>& genomes, std::uint64_t seed_base, int repeats,
+  using GenomeEvaluator::evaluate;
+  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>& seed_bases, int repeats,
                 std::vector<GenomeScore>& out) override {
     out.clear();
-    for (std::uint64_t g : genomes) {
-      const bool lucky_block = g == 1 && seed_base == opt_.seed;
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      const std::uint64_t g = genomes[i];
+      const bool lucky_block = g == 1 && seed_bases[i] == opt_.seed;
       std::vector<RunOutcome> runs;
       for (int r = 0; r < repeats; ++r)
         runs.push_back(g == 1 ? outcome(lucky_block ? 1.0 : 4.0, 0, lucky_block, 0.001, 10)

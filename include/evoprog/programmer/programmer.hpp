@@ -68,9 +68,15 @@ class GenomeEvaluator {
  public:
   virtual ~GenomeEvaluator() = default;
   /// Writes out[i] for genomes[i]: each genome runs `repeats` times on every
-  /// mission with seeds job_seed(seed_base, g, mission, r).
-  virtual void evaluate(const std::vector<std::uint64_t>& genomes, std::uint64_t seed_base, int repeats,
-                        std::vector<GenomeScore>& out) = 0;
+  /// mission with seeds job_seed(seed_bases[i], genomes[i], mission, r). One
+  /// batch: the evaluator may run all of its runs at once.
+  virtual void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>& seed_bases,
+                        int repeats, std::vector<GenomeScore>& out) = 0;
+  /// The same with one seed base for every genome.
+  void evaluate(const std::vector<std::uint64_t>& genomes, std::uint64_t seed_base, int repeats,
+                std::vector<GenomeScore>& out) {
+    evaluate(genomes, std::vector<std::uint64_t>(genomes.size(), seed_base), repeats, out);
+  }
   virtual std::string name() const = 0;
   /// A decision all processes must share (the wall-time budget): the cluster
   /// evaluator makes it true on every rank when it is true on any; one process
