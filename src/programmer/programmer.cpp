@@ -218,7 +218,7 @@ void Programmer::score_cluster() {
   for (std::uint64_t g : cluster_)
     if (!cache_.count(g) && std::find(todo.begin(), todo.end(), g) == todo.end()) todo.push_back(g);
   std::vector<GenomeScore> got;
-  if (!todo.empty()) eval_.evaluate(todo, opt_.seed, opt_.repeats, got);
+  if (!todo.empty()) eval_.evaluate(todo, resample_seed(0), opt_.repeats, got);
   for (std::size_t i = 0; i < todo.size(); ++i) {
     cache_[todo[i]] = got[i];
     evaluations_ += got[i].evaluations;
