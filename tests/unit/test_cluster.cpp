@@ -49,21 +49,8 @@ int launched_ranks() {
   return n ? std::atoi(n) : 0;
 }
 
-std::vector<std::shared_ptr<const CostModel>> missions() {
-  static auto sc = std::make_shared<const Scenario>(default_scenario());
-  return {std::make_shared<const PaperCost>(std::make_shared<const Mission>(sc))};
-}
-
-ProgrammerOptions small() {
-  ProgrammerOptions o;
-  o.cluster = 6;
-  o.generations = 3;
-  o.repeats = 1;
-  o.expected_time_s = 0.002;  // runs are capped at 5·E_t = 10 ms of model time
-  o.seed = 7;
-  o.onboard = encode(find_planner("ga").spec);
-  return o;
-}
+std::vector<std::shared_ptr<const CostModel>> missions() { return testing::default_missions(); }
+ProgrammerOptions small() { return testing::small_evolution(6, 7); }
 
 void expect_same(const GenomeScore& a, const GenomeScore& b) { testing::expect_same_score(a, b); }
 

@@ -2,7 +2,14 @@
 // Helpers shared by the unit tests.
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
+#include "evoprog/evaluation/paper_cost.hpp"
+#include "evoprog/planner/genome.hpp"
+#include "evoprog/planner/registry.hpp"
 #include "evoprog/programmer/programmer.hpp"
+#include "evoprog/scenario/generator.hpp"
 
 namespace evoprog::testing {
 
@@ -16,6 +23,25 @@ inline void expect_same_score(const GenomeScore& a, const GenomeScore& b) {
   EXPECT_EQ(a.evaluations, b.evaluations);
   EXPECT_EQ(a.runs, b.runs);
   EXPECT_EQ(a.f_ep, b.f_ep);
+}
+
+/// One mission: the built-in default scenario with its own start and goal.
+inline std::vector<std::shared_ptr<const CostModel>> default_missions() {
+  static auto sc = std::make_shared<const Scenario>(default_scenario());
+  return {std::make_shared<const PaperCost>(std::make_shared<const Mission>(sc))};
+}
+
+/// A small evolution from the on-board GA: 3 generations, 1 run per genome,
+/// runs capped at 5·E_t = 10 ms of model time.
+inline ProgrammerOptions small_evolution(int cluster, std::uint64_t seed) {
+  ProgrammerOptions o;
+  o.cluster = cluster;
+  o.generations = 3;
+  o.repeats = 1;
+  o.expected_time_s = 0.002;
+  o.seed = seed;
+  o.onboard = encode(find_planner("ga").spec);
+  return o;
 }
 
 }  // namespace evoprog::testing

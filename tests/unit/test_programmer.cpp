@@ -2,6 +2,8 @@
 // the genome operators, determinism across threads, and checkpoint resume.
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <bit>
 
 #include "evoprog/core/error.hpp"
@@ -68,21 +70,8 @@ TEST(Programmer, CrossoverTakesWholeFieldsAndMutationFlipsBits) {
   EXPECT_NEAR(flips / 1000.0, 1.0, 0.2);
 }
 
-std::vector<std::shared_ptr<const CostModel>> missions() {
-  static auto sc = std::make_shared<const Scenario>(default_scenario());
-  return {std::make_shared<const PaperCost>(std::make_shared<const Mission>(sc))};
-}
-
-ProgrammerOptions small() {
-  ProgrammerOptions o;
-  o.cluster = 5;
-  o.generations = 3;
-  o.repeats = 1;
-  o.expected_time_s = 0.002;  // runs are capped at 5·E_t = 10 ms of model time
-  o.seed = 11;
-  o.onboard = encode(find_planner("ga").spec);
-  return o;
-}
+std::vector<std::shared_ptr<const CostModel>> missions() { return testing::default_missions(); }
+ProgrammerOptions small() { return testing::small_evolution(5, 11); }
 
 TEST(Programmer, SameSeedSameGenomeWithOneOrTwoThreads) {
   const ProgrammerOptions o = small();
