@@ -32,3 +32,15 @@ if(EVOPROG_TESTS)
   set_tests_properties(python.pytest PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;EVOPROG_DATA_DIR=${PROJECT_SOURCE_DIR}/data;EVOPROG_CLI=$<TARGET_FILE:evoprog_cli>")
 endif()
+
+# `cmake --install` puts the module where Debian's interpreter looks under the
+# prefix: PREFIX/lib/python3.X/dist-packages (on sys.path of /usr/bin/python3
+# for the prefixes /usr and /usr/local). Another interpreter (a venv, another
+# distribution): -DEVOPROG_PYTHON_INSTALL_DIR=its site-packages, relative to
+# the prefix or absolute.
+set(EVOPROG_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the Python module evoprog (relative to the prefix, or absolute)")
+# Linked with its final run path (Open MPI's folder comes as a link option):
+# nothing for the install to rewrite.
+set_target_properties(evoprog_python PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
+install(TARGETS evoprog_python LIBRARY DESTINATION ${EVOPROG_PYTHON_INSTALL_DIR})

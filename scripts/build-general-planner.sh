@@ -6,7 +6,7 @@
 # 101-110, which the tests and the bench suites never use) with the uniform
 # budget held in every genome: one population of 40 individuals, 100
 # generations (--fix). Its genome is the registry's "hhpso"
-# (src/planner/registry.cpp). Writes general.json and general.csv here
+# (src/planner/named_planner.cpp). Writes general.json and general.csv here
 # (examples/ holds the committed copies). Usage: scripts/build-general-planner.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."

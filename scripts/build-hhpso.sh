@@ -2,7 +2,7 @@
 # Rebuilds the general planner HHPSO (paper section V.B): one planner evolved
 # over many scenarios (case1..case4 presets, scenario seeds 101-105, which the
 # comparison tests never use), instead of one. Its genome is the registry's
-# "hhpso" (src/planner/registry.cpp). Writes hhpso.json and hhpso.csv here
+# "hhpso" (src/planner/named_planner.cpp). Writes hhpso.json and hhpso.csv here
 # (examples/ holds the committed copies). Usage: scripts/build-hhpso.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -5,7 +5,7 @@
 # Usage: bash scripts/check-layers.sh [REPO]
 set -euo pipefail
 root="${1:-$(cd "$(dirname "$0")/.." && pwd)}"
-layers="core scenario path evaluation search operators planner programmer report api bench"
+layers="core scenario path evaluation search operators planner peers registry programmer report tuning api bench"
 cd "$root"
 # file:line:#include "evoprog/LAYER/..." or "../LAYER/..." (a library-internal header)
 grep -rnE '#include "(evoprog|\.\.)/[a-z_]+/' include/evoprog src | awk -v layers="$layers" '

@@ -27,8 +27,8 @@ if(EVOPROG_PAGMO AND Pagmo_FOUND)
   target_compile_options(evoprog_pagmo PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
   target_sources(evoprog PRIVATE $<TARGET_OBJECTS:evoprog_pagmo>)
   target_link_libraries(evoprog PRIVATE $<LINK_ONLY:Pagmo::pagmo>)
-  # The registry lists the pagmo-* peers (src/planner/registry.cpp).
-  set_source_files_properties(planner/registry.cpp PROPERTIES COMPILE_DEFINITIONS EVOPROG_HAVE_PAGMO=1)
+  # The registry lists the pagmo-* peers (src/registry/planners.cpp).
+  set_source_files_properties(registry/planners.cpp PROPERTIES COMPILE_DEFINITIONS EVOPROG_HAVE_PAGMO=1)
 endif()
 if(EVOPROG_MPI AND MPI_C_FOUND)
   target_compile_definitions(evoprog PRIVATE EVOPROG_HAVE_MPI)

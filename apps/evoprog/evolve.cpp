@@ -26,8 +26,8 @@
 #include "evoprog/planner/calibration.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
 #include "evoprog/programmer/programmer.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/map.hpp"
 #include "evoprog/report/planner_file.hpp"
 #include "evoprog/report/plot.hpp"
@@ -70,20 +70,6 @@ double parse_duration(const std::string& text, const char* flag) {
 
 namespace {
 
-/// The on-board planner: a registry name or a genome.
-std::pair<std::uint64_t, std::string> resolve_onboard(const std::string& text) {
-  const bool genome_like =
-      text.rfind("0x", 0) == 0 || (text.size() == 64 && text.find_first_not_of("01") == std::string::npos);
-  if (genome_like) return {parse_genome(text), ""};
-  const NamedPlanner& np = find_planner(text);
-  if (!encodable(np.spec))
-    throw ConfigError(
-        fmt::format("--onboard {}: this planner uses an operator outside the genome; give a planner "
-                    "the genome expresses or a genome",
-                    text));
-  return {encode(np.spec), np.name};
-}
-
 ProgrammerOptions build_options(const EvolveArgs& a) {
   ProgrammerOptions o;
   if (a.cluster < 2) throw ConfigError(fmt::format("--cluster {}: the cluster needs at least 2 genomes", a.cluster));
@@ -122,32 +108,11 @@ ProgrammerOptions build_options(const EvolveArgs& a) {
   o.resample_rounds = a.resample_rounds;
   o.time = parse_time_mode(a.time, "--time");
   o.seed = a.seed;
-  o.onboard = resolve_onboard(a.onboard).first;
+  o.onboard = resolve_onboard(a.onboard).genome;
   o.fixed = parse_fixed_fields(a.fix);
   // --calibrate: this machine's rates of model time, measured once (planner/calibration.hpp).
   if (a.calibrate) o.model_rates = calibrate().rates;
   return o;
-}
-
-/// One run of a genome on one mission, under the same limits and clock as the evolution.
-struct SingleRun {
-  Evaluation eval;
-  double time_s = 0;
-  long evaluations = 0;
-  Path3 waypoints;
-};
-
-SingleRun run_once(std::uint64_t genome, const std::shared_ptr<const CostModel>& cost, const ProgrammerOptions& o) {
-  const std::uint64_t seed = job_seed(derive_seed(o.seed, {0x53494E47ULL}), genome, 0, 0);
-  Planner p(decode(genome), cost, seed, run_clock(o));
-  p.run(run_limit(o));
-  SingleRun r;
-  r.eval = p.best().eval;
-  r.time_s = o.time == TimeMode::Model ? p.model_time_s() : p.elapsed_s();
-  r.evaluations = p.evaluations();
-  Path3 control;
-  p.best_path(control, r.waypoints);
-  return r;
 }
 
 std::string seconds_text(double s) {
@@ -335,7 +300,7 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   if (a.calibrate && ctx.size > 1)
     throw ConfigError("--calibrate: one process only (each MPI process would measure its own machine)");
   const ProgrammerOptions opt = build_options(a);
-  const std::string onboard_name = resolve_onboard(a.onboard).second;
+  const std::string onboard_name = resolve_onboard(a.onboard).name;
   EvolveRequest req;
   req.missions = build_missions(a.scenarios, a.presets, a.preset_seeds, a.missions, a.seed);
   req.options = opt;
@@ -361,9 +326,9 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
 
   InterruptGuard guard;
   // adapt: the on-board planner's run before the evolution.
-  SingleRun original;
+  EvolutionRun original;
   const bool need_original = lead && (adapt || !a.map.empty() || !a.view.empty());
-  if (need_original) original = run_once(opt.onboard, m.costs[0], opt);
+  if (need_original) original = run_as_evolved(opt.onboard, m.costs[0], opt);
 
   Progress progress(opt, lead, lead && !a.quiet);
   const Evolved ev = evolve(req, progress);
@@ -393,8 +358,8 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
     return 128 + sig;
   }
 
-  SingleRun evolved;
-  if (adapt || !a.map.empty() || !a.view.empty()) evolved = run_once(best, m.costs[0], opt);
+  EvolutionRun evolved;
+  if (adapt || !a.map.empty() || !a.view.empty()) evolved = run_as_evolved(best, m.costs[0], opt);
   std::vector<std::string> wrote;
   if (!a.output.empty()) save_planner_file(pf, a.output), wrote.push_back(a.output);
   if (!a.log.empty()) save_convergence_csv(ev.log, a.log), wrote.push_back(a.log);
@@ -411,7 +376,8 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
     mo.title = fmt::format("{}: original and evolved planner", m.scenarios[0]->name);
     // The same genome gives the same path: say so, since the second path hides the first.
     const std::string evolved_label = best == opt.onboard ? "evolved (= original)" : "evolved";
-    render_map(*m.scenarios[0], {{"original", original.waypoints}, {evolved_label, evolved.waypoints}}, mo, a.map);
+    render_map(*m.scenarios[0], {{"original", original.outcome.waypoints}, {evolved_label, evolved.outcome.waypoints}},
+               mo, a.map);
     wrote.push_back(a.map);
   }
   if (!a.view.empty()) {
@@ -419,8 +385,9 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
     vo.title = fmt::format("{}: original and evolved planner", m.scenarios[0]->name);
     const std::string evolved_label = best == opt.onboard ? "evolved (= original)" : "evolved";
     write_view(*m.scenarios[0],
-               {{"original", original.waypoints, original.eval}, {evolved_label, evolved.waypoints, evolved.eval}}, vo,
-               a.view);
+               {{"original", original.outcome.waypoints, original.outcome.eval},
+                {evolved_label, evolved.outcome.waypoints, evolved.outcome.eval}},
+               vo, a.view);
     wrote.push_back(a.view);
   }
 
@@ -434,9 +401,10 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
                m.scenarios[0]->name, opt.final_repeats, time_mode_name(opt.time));
     fmt::print("{:<10} {:<42} {:>9} {:>10} {:>8} {:>6} {:>9}\n", "planner", "constraints [g1, g2, g3, h1, h2]",
                "fitness", "time (s)", "success", "SR", "mean F");
-    const auto row = [](const char* name, const SingleRun& r, const GenomeScore& s) {
-      fmt::print("{:<10} {:<42} {:>9.4f} {:>10.4g} {:>8} {:>6.2f} {:>9.4f}\n", name, constraint_vector(r.eval.g),
-                 r.eval.fitness, r.time_s, r.eval.success ? "yes" : "no", s.success, s.raw_fitness);
+    const auto row = [](const char* name, const EvolutionRun& r, const GenomeScore& s) {
+      const Evaluation& e = r.outcome.eval;
+      fmt::print("{:<10} {:<42} {:>9.4f} {:>10.4g} {:>8} {:>6.2f} {:>9.4f}\n", name, constraint_vector(e.g), e.fitness,
+                 r.time_s, e.success ? "yes" : "no", s.success, s.raw_fitness);
     };
     row("original", original, original_rescored);
     row("evolved", evolved, rescored);

@@ -18,7 +18,7 @@
 #include "evoprog/evaluation/paper_cost.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/map.hpp"
 #include "evoprog/report/plan_io.hpp"
 #include "evoprog/report/planner_file.hpp"

@@ -10,9 +10,9 @@
 
 #include "commands.hpp"
 #include "evoprog/core/error.hpp"
-#include "evoprog/peers/irace.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/report/planner_file.hpp"
+#include "evoprog/tuning/irace.hpp"
 
 namespace ev = evoprog;
 

@@ -35,8 +35,10 @@
 
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
+#include "evoprog/planner/named_planner.hpp"
 #include "evoprog/planner/path_planner.hpp"
-#include "evoprog/planner/registry.hpp"
+
+#include "evoprog/registry/planners.hpp"
 
 #include "evoprog/programmer/cluster.hpp"
 #include "evoprog/programmer/programmer.hpp"

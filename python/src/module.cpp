@@ -23,8 +23,8 @@
 #include "evoprog/evaluation/paper_cost.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/planner/path_planner.hpp"
-#include "evoprog/planner/registry.hpp"
 #include "evoprog/programmer/programmer.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/planner_file.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
@@ -378,9 +378,24 @@ PlanBudget budget_arg(long max_generations, long max_evaluations, double max_sec
 /// evoprog.plan: the library's plan API with Python arguments.
 PlanResult plan_py(const py::handle& scenario, const py::handle& planner, std::uint64_t seed,
                    const std::shared_ptr<PyCostModel>& cost_model, long max_generations, long max_evaluations,
-                   double max_seconds) {
+                   double max_seconds, const py::object& stop) {
   const ResolvedPlanner resolved = planner_arg(planner);
-  const PlanBudget budget = budget_arg(max_generations, max_evaluations, max_seconds);
+  PlanBudget budget = budget_arg(max_generations, max_evaluations, max_seconds);
+  if (!stop.is_none()) {
+    if (!PyCallable_Check(stop.ptr())) throw ConfigError("stop: must be a callable (progress dict -> bool) or None");
+    // The caller's test as a StopRule (planner/stop.hpp), run with the GIL
+    // held; an exception in it ends the plan and reaches the caller.
+    budget.stop = StopRule::when([stop](const RunProgress& p) {
+      py::gil_scoped_acquire gil;
+      py::dict d;
+      d["generation"] = p.generation;
+      d["evaluations"] = p.evaluations;
+      d["seconds"] = p.seconds;
+      d["best_fitness"] = p.best_fitness;
+      d["best_success"] = p.best_success;
+      return stop(d).cast<bool>();
+    });
+  }
   std::shared_ptr<const CostModel> cost;
   std::string name;
   std::optional<PyScenario> loaded;
@@ -758,11 +773,13 @@ PYBIND11_MODULE(evoprog, m) {
 
   m.def("plan", &plan_py, py::arg("scenario") = py::none(), py::arg("planner") = "ga", py::arg("seed") = 0,
         py::kw_only(), py::arg("cost_model") = nullptr, py::arg("max_generations") = 0, py::arg("max_evaluations") = 0,
-        py::arg("max_seconds") = 0.0,
+        py::arg("max_seconds") = 0.0, py::arg("stop") = py::none(),
         "Plans once through the library's plan API (as `evoprog plan`). scenario: None (the built-in default), a "
         "file path or a Scenario; planner: a registry name (evoprog.planners()), a genome (int or text), a planner "
         "file (planner.json) or an Evolved; cost_model: a CostModel (then the scenario is the cost model's); "
-        "max_*: limits on top of the planner's own ending (0 = none).");
+        "max_*: limits on top of the planner's own ending (0 = none); stop: a callable given a dict (generation, "
+        "evaluations, seconds, best_fitness, best_success) after each generation, True ends the run with status "
+        "'stopped'.");
 
   py::class_<Evolved>(m, "Evolved", "A planner evolved by evoprog.evolve; pass it as planner= to evoprog.plan.")
       .def_property_readonly("genome", [](const Evolved& e) { return e.file.genome; })
@@ -781,7 +798,7 @@ PYBIND11_MODULE(evoprog, m) {
       .def(
           "plan",
           [](const Evolved& e, const py::handle& scenario, std::uint64_t seed) {
-            return plan_py(scenario, py::cast(e), seed, nullptr, 0, 0, 0.0);
+            return plan_py(scenario, py::cast(e), seed, nullptr, 0, 0, 0.0, py::none());
           },
           py::arg("scenario") = py::none(), py::arg("seed") = 0,
           "Plans with the evolved planner, under the run limit and clock it was evolved with.")

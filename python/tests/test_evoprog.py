@@ -156,6 +156,27 @@ def test_plan_budget_limits_the_run():
 
 
 @pytest.mark.skipif(not CLI or not os.path.exists(CLI), reason="no CLI path (EVOPROG_CLI)")
+def test_plan_stop_callback_ends_the_run():
+    seen = []
+
+    def stop(p):
+        seen.append(p["generation"])
+        assert p["evaluations"] > 0 and p["best_fitness"] < float("inf")
+        return p["generation"] >= 3
+
+    r = evoprog.plan(planner="ga", seed=2, stop=stop)
+    assert r.status == "stopped" and r.generations == 3
+    assert seen == [0, 1, 2, 3]
+    with pytest.raises(evoprog.ConfigError, match="stop"):
+        evoprog.plan(planner="ga", stop=5)
+
+    def broken(p):
+        raise RuntimeError("from the stop test")
+
+    with pytest.raises(RuntimeError, match="from the stop test"):
+        evoprog.plan(planner="ga", stop=broken)
+
+
 def test_same_plan_as_the_cli(tmp_path):
     out = tmp_path / "p.json"
     subprocess.run([CLI, "plan", "--seed", "4", "-q", "--output", str(out)], check=True)

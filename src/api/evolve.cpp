@@ -13,6 +13,8 @@
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/path/mission.hpp"
+#include "evoprog/planner/genome.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
 
@@ -139,6 +141,29 @@ std::string resume_checkpoint(Programmer& prog, const std::string& path, const j
     note = fmt::format("{} is refused ({}); resumed from the previous checkpoint {}", path, e.what(), prev);
     return prev;
   }
+}
+
+Onboard resolve_onboard(const std::string& text, const std::string& flag) {
+  const bool genome_like =
+      text.rfind("0x", 0) == 0 || (text.size() == 64 && text.find_first_not_of("01") == std::string::npos);
+  if (genome_like) return {parse_genome(text), ""};
+  const NamedPlanner& np = find_planner(text);
+  if (!encodable(np.spec))
+    throw ConfigError(
+        fmt::format("{} {}: this planner uses an operator outside the genome; give a planner "
+                    "the genome expresses or a genome",
+                    flag, text));
+  return {encode(np.spec), np.name};
+}
+
+EvolutionRun run_as_evolved(std::uint64_t genome, const std::shared_ptr<const CostModel>& cost,
+                            const ProgrammerOptions& o) {
+  EvolutionRun r;
+  r.seed = job_seed(derive_seed(o.seed, {0x53494E47ULL}), genome, 0, 0);
+  const GenomePlanner planner(genome_to_hex(genome), decode(genome), run_limit(o), run_clock(o), o.model_rates);
+  r.outcome = planner.plan(cost, r.seed, PlanBudget{});
+  r.time_s = o.time == TimeMode::Model ? r.outcome.model_s : r.outcome.wall_s;
+  return r;
 }
 
 Evolved evolve(const EvolveRequest& req, EvolveObserver& observer) {

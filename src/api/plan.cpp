@@ -2,8 +2,8 @@
 
 #include "evoprog/core/rng.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
 #include "evoprog/programmer/programmer.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/planner_file.hpp"
 #include "evoprog/scenario/generator.hpp"
 

@@ -7,7 +7,7 @@
 #include "../report/canvas.hpp"
 #include "../report/draw.hpp"
 #include "evoprog/bench/stats.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 
 namespace evoprog::bench {
 namespace {

@@ -21,8 +21,8 @@
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/spso_cost.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
 #include "evoprog/programmer/programmer.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/map.hpp"
 #include "evoprog/scenario/io.hpp"
 

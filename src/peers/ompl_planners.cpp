@@ -299,7 +299,9 @@ PlanOutcome OmplPlanner::plan(const std::shared_ptr<const CostModel>& cost, std:
     iterations = iterations > 0 ? std::min<long>(iterations, ex.max_generations) : ex.max_generations;
   if (seconds <= 0 && iterations <= 0 && ex.max_evaluations <= 0) seconds = kOmplDefaultSeconds;
   std::atomic<long> checks{0};
-  std::atomic<int> why{0};  // 1 time, 2 iterations, 3 evaluations, 4 cancelled
+  std::atomic<int> why{0};          // 1 time, 2 iterations, 3 evaluations, 4 cancelled, 5 the stop rule
+  std::atomic<int> rule_status{0};  // the PlanStatus the stop rule named
+  std::mutex rule_mutex;            // OMPL may check from several threads; a caller's test is not thread-safe
   const auto deadline = t0 + std::chrono::duration<double>(seconds);
   ob::PlannerTerminationCondition ptc([&]() {
     const long c = checks.fetch_add(1, std::memory_order_relaxed) + 1;
@@ -312,6 +314,19 @@ PlanOutcome OmplPlanner::plan(const std::shared_ptr<const CostModel>& cost, std:
       w = 2;
     else if (seconds > 0 && std::chrono::steady_clock::now() >= deadline)
       w = 1;
+    else if (!budget.stop.empty()) {
+      // The stop rule sees checks as iterations, the objective's evaluations
+      // and the wall time; OMPL keeps no best F to show it (inf, no success).
+      RunProgress p;
+      p.generation = static_cast<int>(std::min<long>(c, 2147483647L));
+      p.evaluations = objective->evaluations();
+      p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const std::lock_guard lock(rule_mutex);
+      if (const auto s = budget.stop.check(p)) {
+        rule_status.store(static_cast<int>(*s));
+        w = 5;
+      }
+    }
     if (w != 0) {
       int expected = 0;
       why.compare_exchange_strong(expected, w);
@@ -363,6 +378,9 @@ PlanOutcome OmplPlanner::plan(const std::shared_ptr<const CostModel>& cost, std:
       break;
     case 4:
       out.status = PlanStatus::Cancelled;
+      break;
+    case 5:
+      out.status = static_cast<PlanStatus>(rule_status.load());
       break;
     default:
       out.status = PlanStatus::Time;

@@ -49,6 +49,8 @@ struct Tracker {
   double max_seconds = 0;
   std::chrono::steady_clock::time_point t0;
   const std::function<bool()>* cancel = nullptr;
+  const StopRule* rule = nullptr;  // PlanBudget::stop, checked before each evaluation
+  long np = 1, per_gen = 1;        // generations for the rule: (evaluations - np) / per_gen
   long evaluations = 0;
   Problem::Workspace ws;
   std::vector<double> genes, best_genes;
@@ -60,6 +62,14 @@ struct Tracker {
     if (max_seconds > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= max_seconds)
       throw BudgetReached{PlanStatus::Time};
     if (cancel && *cancel && (evaluations & 255) == 0 && (*cancel)()) throw BudgetReached{PlanStatus::Cancelled};
+    if (rule && !rule->empty()) {
+      RunProgress p;
+      p.generation = static_cast<int>(std::min<long>(std::max<long>(0, evaluations - np) / per_gen, 2147483647L));
+      p.evaluations = evaluations;
+      p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (have_best) p.best_fitness = best.fitness, p.best_success = best.success;
+      if (const auto s = rule->check(p)) throw BudgetReached{*s};
+    }
     genes.assign(x.begin(), x.end());
     problem->canonicalize(genes);
     problem->evaluate(genes, ws, eval);
@@ -159,6 +169,9 @@ class PagmoPlanner final : public PathPlanner {
     // by the evaluations of one generation; a generation budget (extra or an
     // ending override) caps it. The tracker stops the run at the exact budget.
     const long per_gen = info_.evals_per_individual == 0 ? 1 : np * info_.evals_per_individual;
+    tr->rule = &budget.stop;
+    tr->np = np;
+    tr->per_gen = per_gen;
     long gens = std::max<long>(1, (tr->max_evaluations - np + per_gen - 1) / per_gen);
     if (budget.ending && budget.ending->kind == EndKind::Generations) gens = std::max(1, budget.ending->generations);
     if (budget.extra.max_generations > 0) gens = std::min<long>(gens, budget.extra.max_generations);

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "evoprog/operators/init.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/planner/named_planner.hpp"
 #include "evoprog/scenario/generator.hpp"
 
 namespace evoprog {
@@ -28,7 +28,7 @@ Calibration calibrate() {
   Calibration c;
   const auto cost =
       make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario())));
-  const PlannerSpec ga = find_planner("ga").spec;
+  const PlannerSpec ga = onboard_ga_spec();
   const Mission& ms = cost->mission();
   const Problem pb(cost, control_point_count(ga, ms.length() / ms.unit()), ga.smoother);
   c.waypoints = pb.layout().m;

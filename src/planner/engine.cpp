@@ -36,26 +36,6 @@ struct Planner::Slots {
   std::vector<int> active_index;
 };
 
-const char* to_string(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::Running:
-      return "";
-    case PlanStatus::Generations:
-      return "generations";
-    case PlanStatus::Time:
-      return "time";
-    case PlanStatus::Evaluations:
-      return "evaluations";
-    case PlanStatus::Premature:
-      return "premature";
-    case PlanStatus::Deadline:
-      return "deadline";
-    case PlanStatus::Cancelled:
-      return "cancelled";
-  }
-  return "";
-}
-
 Planner::Planner(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost, std::uint64_t seed, ClockKind clock,
                  const std::optional<EndingOverride>& ending, const Deadline& deadline)
     : spec_(spec), seed_(seed), rng_(seed), clock_(clock), deadline_(deadline), slots_(std::make_unique<Slots>()) {
@@ -442,11 +422,30 @@ void Planner::check_end(const StopCondition& extra) {
     status_ = PlanStatus::Time;
 }
 
-void Planner::run(const StopCondition& extra, const Observer& observer, const std::function<bool()>& cancel) {
+RunProgress Planner::progress() const {
+  RunProgress p;
+  p.generation = state_.generation;
+  p.evaluations = state_.evaluations;
+  p.seconds = clock_s();
+  if (have_best_) {
+    p.best_fitness = best_.eval.fitness;
+    p.best_success = best_.eval.success;
+  }
+  return p;
+}
+
+void Planner::run(const StopCondition& extra, const Observer& observer, const std::function<bool()>& cancel,
+                  const StopRule& rule) {
+  const auto check_rule = [&] {
+    if (done() || rule.empty()) return;
+    if (const auto why = rule.check(progress())) status_ = *why;
+  };
   check_end(extra);
+  check_rule();
   while (!done()) {
     step();
     if (!done()) check_end(extra);
+    check_rule();
     if (!done() && cancel && cancel()) status_ = PlanStatus::Cancelled;
     if (observer) observer({state_.generation, state_.evaluations, clock_s(), best_});
   }

@@ -1,15 +1,9 @@
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/planner/named_planner.hpp"
 
 #include <fmt/format.h>
 
 #include "evoprog/core/error.hpp"
 #include "evoprog/planner/genome.hpp"
-#if EVOPROG_HAVE_PAGMO
-#include "evoprog/peers/pagmo_planners.hpp"
-#endif
-#if EVOPROG_HAVE_OMPL
-#include "evoprog/peers/ompl_planners.hpp"
-#endif
 
 namespace evoprog {
 namespace {
@@ -118,7 +112,9 @@ PlannerSpec hsgwo_spec() {
 
 }  // namespace
 
-const std::vector<NamedPlanner>& named_planners() {
+PlannerSpec onboard_ga_spec() { return ga_spec(); }
+
+const std::vector<NamedPlanner>& builtin_planners() {
   static const std::vector<NamedPlanner> list = [] {
     std::vector<NamedPlanner> v = {
         {"ga", "the on-board genetic algorithm (Roberge et al. 2018), EP's original planner", ga_spec()},
@@ -135,12 +131,6 @@ const std::vector<NamedPlanner>& named_planners() {
          decode(0x1da03d11352c0618ULL), StopCondition{.max_evaluations = 100000, .max_seconds = 0.05},
          ClockKind::Model},
     };
-#if EVOPROG_HAVE_PAGMO
-    for (auto& p : pagmo_planners()) v.push_back(std::move(p));
-#endif
-#if EVOPROG_HAVE_OMPL
-    for (auto& p : ompl_planners()) v.push_back(std::move(p));
-#endif
     return v;
   }();
   return list;
@@ -149,15 +139,6 @@ const std::vector<NamedPlanner>& named_planners() {
 std::shared_ptr<const PathPlanner> make_path_planner(const NamedPlanner& p) {
   if (p.peer) return p.peer;
   return std::make_shared<const GenomePlanner>(p.name, p.spec, p.limit, p.clock);
-}
-
-const NamedPlanner& find_planner(const std::string& name) {
-  std::string known;
-  for (const auto& p : named_planners()) {
-    if (p.name == name) return p;
-    known += (known.empty() ? "" : ", ") + p.name;
-  }
-  throw ConfigError(fmt::format("unknown planner '{}' (known: {})", name, known));
 }
 
 }  // namespace evoprog

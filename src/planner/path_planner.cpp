@@ -31,7 +31,7 @@ PlanOutcome GenomePlanner::plan(const std::shared_ptr<const CostModel>& cost, st
   const StopCondition stop = budget.ending ? budget.extra : tighter(limit_, budget.extra);
   Planner planner(spec_, cost, seed, clock, budget.ending, Deadline::after(t0, budget.deadline_s));
   planner.set_model_rates(rates_);
-  planner.run(stop, {}, budget.cancel);
+  planner.run(stop, {}, budget.cancel, budget.stop);
   PlanOutcome out;
   planner.best_path(out.control_points, out.waypoints);
   out.eval = planner.best().eval;

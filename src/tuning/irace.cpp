@@ -1,6 +1,6 @@
 // irace over the 64-bit genome (docs/peers-ompl-irace.md): the parameter file,
 // the target runner's cost, EP's run count, and the run of irace through Rscript.
-#include "evoprog/peers/irace.hpp"
+#include "evoprog/tuning/irace.hpp"
 
 #include <sys/wait.h>
 
@@ -16,7 +16,7 @@
 #include "evoprog/core/error.hpp"
 #include "evoprog/core/rng.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/io.hpp"
 
 namespace evoprog {

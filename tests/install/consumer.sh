@@ -27,4 +27,14 @@ fi
 grep -q "missing-bounds.json: bounds" "$tmp/err" || { echo "FAIL error: $(cat "$tmp/err")"; exit 1; }
 # The installed CLI runs from the prefix.
 "$tmp/prefix/bin/evoprog" --version
+# The installed Python module (when the build has one) imports from the prefix
+# alone, with Debian's interpreter, and plans.
+if [ -d "$build/python" ] && ls "$build"/python/evoprog*.so >/dev/null 2>&1; then
+  mod=$(find "$tmp/prefix" -name 'evoprog*.so' -path '*dist-packages*' | head -1)
+  [ -n "$mod" ] || { echo "FAIL the Python module is not installed"; find "$tmp/prefix" | head -40; exit 1; }
+  (cd "$tmp" && PYTHONPATH="$(dirname "$mod")" /usr/bin/python3 -c \
+    'import evoprog, sys; r = evoprog.plan(planner="ga", seed=1); print("python module", evoprog.__file__, r.status); sys.exit(0 if r.waypoints.shape[1] == 3 else 1)') \
+    || { echo "FAIL the installed Python module"; exit 1; }
+  case "$mod" in "$tmp/prefix/lib/python3."*"/dist-packages/"*) ;; *) echo "FAIL module installed at $mod"; exit 1 ;; esac
+fi
 echo "the consumer builds and runs against the installed evoprog"

@@ -11,7 +11,7 @@
 
 #include "evoprog/evaluation/paper_cost.hpp"
 #include "evoprog/planner/engine.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "rate_check.hpp"
 

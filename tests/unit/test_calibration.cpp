@@ -11,7 +11,7 @@
 #include "evoprog/api/plan.hpp"
 #include "evoprog/core/error.hpp"
 #include "evoprog/planner/calibration.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/planner_file.hpp"
 #include "evoprog/scenario/generator.hpp"
 

@@ -12,8 +12,8 @@
 
 #include "evoprog/evaluation/paper_cost.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
 #include "evoprog/programmer/cluster.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
 
 namespace evoprog {

@@ -20,7 +20,7 @@
 #include "evoprog/path/mission.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
 
 namespace evoprog {

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "evoprog/core/error.hpp"
-#include "evoprog/peers/irace.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/io.hpp"
+#include "evoprog/tuning/irace.hpp"
 #include "test_helpers.hpp"
 
 namespace evoprog {

@@ -7,7 +7,7 @@
 
 #include "evoprog/api/plan.hpp"
 #include "evoprog/peers/ompl_planners.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "test_helpers.hpp"
 
 namespace evoprog {

@@ -8,7 +8,7 @@
 
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/peers/pagmo_planners.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
 

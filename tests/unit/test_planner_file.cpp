@@ -11,7 +11,7 @@
 
 #include "evoprog/core/error.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/registry/planners.hpp"
 #include "evoprog/report/planner_file.hpp"
 
 namespace evoprog {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "evoprog/evaluation/cost_model.hpp"
+#include "evoprog/planner/path_planner.hpp"
 #include "evoprog/programmer/cluster.hpp"
 #include "evoprog/programmer/programmer.hpp"
 #include "evoprog/report/planner_file.hpp"
@@ -85,6 +86,27 @@ struct Evolved {
   long evaluations = 0;
   std::string resumed_from;  ///< the checkpoint file the run resumed from ("" = a fresh run)
 };
+
+/// The on-board planner of an evolution from its text: a genome (hex "0x..."
+/// or 64 binary digits, name "") or a registry name whose spec the genome
+/// expresses (ConfigError otherwise, naming `flag`).
+struct Onboard {
+  std::uint64_t genome = 0;
+  std::string name;  ///< the registry name ("" for a genome)
+};
+Onboard resolve_onboard(const std::string& text, const std::string& flag = "--onboard");
+
+/// One run of `genome` on `cost` as the evolution runs it: its run limit and
+/// clock (run_limit, run_clock), its model rates, and a seed derived from the
+/// evolution's seed and the genome (the maps and the adapt table of the CLI).
+/// `time_s` is the run's time under the evolution's time mode.
+struct EvolutionRun {
+  PlanOutcome outcome;
+  double time_s = 0;
+  std::uint64_t seed = 0;
+};
+EvolutionRun run_as_evolved(std::uint64_t genome, const std::shared_ptr<const CostModel>& cost,
+                            const ProgrammerOptions& options);
 
 /// Runs the evolution: resume, generations (checkpoints every
 /// `checkpoint_every` and at the end or interruption, on rank 0), the

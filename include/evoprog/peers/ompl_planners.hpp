@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "evoprog/planner/named_planner.hpp"
 #include "evoprog/planner/path_planner.hpp"
-#include "evoprog/planner/registry.hpp"
 
 namespace evoprog {
 

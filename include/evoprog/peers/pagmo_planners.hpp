@@ -5,7 +5,7 @@
 // Built only when pagmo2 is found (EVOPROG_HAVE_PAGMO).
 #include <vector>
 
-#include "evoprog/planner/registry.hpp"
+#include "evoprog/planner/named_planner.hpp"
 
 namespace evoprog {
 

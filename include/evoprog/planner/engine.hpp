@@ -13,30 +13,11 @@
 
 #include "evoprog/operators/select.hpp"
 #include "evoprog/operators/variation.hpp"
+#include "evoprog/planner/stop.hpp"
 #include "evoprog/search/deadline.hpp"
 #include "evoprog/search/spec.hpp"
 
 namespace evoprog {
-
-/// Extra limits on a run, on top of the spec's own ending criterion; 0 = none.
-struct StopCondition {
-  int max_generations = 0;
-  long max_evaluations = 0;
-  double max_seconds = 0;
-};
-
-/// Why a planner run ended (Planner::status, PlanOutcome::status).
-enum class PlanStatus {
-  Running = 0,  ///< not ended yet
-  Generations,  ///< the generation limit (the spec's End = generations, or a budget's)
-  Time,         ///< the time limit (the spec's End = running time, or a budget's) under the run's clock
-  Evaluations,  ///< the evaluation budget
-  Premature,    ///< every population stopped early (Case1 with Case3 = 0, or Case2 = kill)
-  Deadline,     ///< the hard wall-clock deadline of PlanBudget::deadline_s
-  Cancelled,    ///< the caller's cancel test returned true
-};
-/// "generations", "time", "evaluations", "premature", "deadline", "cancelled" ("" while running).
-const char* to_string(PlanStatus s);
 
 /// A replacement for the spec's own ending criterion (End, End_param): how the
 /// equal-budget comparisons give every planner the same generations or the
@@ -108,9 +89,13 @@ class Planner {
   /// population_status(); Deadline when the hard deadline passed (the
   /// generation in progress was cut short); Cancelled when run's `cancel` said so.
   PlanStatus status() const { return status_; }
-  /// Steps until done, until `extra` holds, or until `cancel` (polled after
-  /// each generation) returns true.
-  void run(const StopCondition& extra = {}, const Observer& observer = {}, const std::function<bool()>& cancel = {});
+  /// Steps until done, until `extra` or `rule` holds (both checked before
+  /// the first generation and after each), or until `cancel` (polled after
+  /// each generation) returns true. `rule` ends the run with the status it names.
+  void run(const StopCondition& extra = {}, const Observer& observer = {}, const std::function<bool()>& cancel = {},
+           const StopRule& rule = {});
+  /// What a StopRule sees now.
+  RunProgress progress() const;
 
   const PlannerSpec& spec() const { return spec_; }
   const Problem& problem() const { return *problem_; }

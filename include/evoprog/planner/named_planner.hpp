@@ -1,7 +1,8 @@
 #pragma once
-// Named planners, listed in one registry: the paper's on-board GA and the
-// comparison set, each as a PlannerSpec (and a genome where the genome
-// expresses it).
+// A planner known by name, and the library's own named planners: the paper's
+// on-board GA and the comparison set, each as a PlannerSpec (and a genome
+// where the genome expresses it). The one registry of every planner, peers
+// included, is registry/planners.hpp, a layer above the peers that it lists.
 #include <string>
 #include <vector>
 
@@ -29,9 +30,11 @@ struct NamedPlanner {
 /// GenomePlanner with the entry's spec, run limit and clock.
 std::shared_ptr<const PathPlanner> make_path_planner(const NamedPlanner& p);
 
-/// All named planners, in a stable order.
-const std::vector<NamedPlanner>& named_planners();
-/// The planner called `name`; throws ConfigError listing the known names.
-const NamedPlanner& find_planner(const std::string& name);
+/// The named planners of the operator library (no peers), in a stable order;
+/// named_planners() (registry/planners.hpp) lists these first.
+const std::vector<NamedPlanner>& builtin_planners();
+
+/// The paper's "original planner", the on-board GA (section V).
+PlannerSpec onboard_ga_spec();
 
 }  // namespace evoprog

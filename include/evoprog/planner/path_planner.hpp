@@ -19,6 +19,10 @@ namespace evoprog {
 struct PlanBudget {
   /// Limits on top of the planner's own ending (and its run limit): the first reached ends the run.
   StopCondition extra{};
+  /// A composable rule on top of `extra` (any-of, all-of, targets, a
+  /// caller's test; planner/stop.hpp): the run ends when it holds, with the
+  /// status it names. Empty = none.
+  StopRule stop{};
   /// Replaces the planner's own ending criterion and run limit (equal budgets:
   /// the same generations, or the same running time, for every planner).
   std::optional<EndingOverride> ending{};
