@@ -180,8 +180,12 @@ Terrain load_ascii_grid(const std::string& path, const std::string& field, bool 
                         : !cellsize ? "cellsize"
                                     : nullptr;
   if (missing) fail(field, path, std::string("malformed header: missing ") + missing);
-  if (*ncols != std::floor(*ncols) || *nrows != std::floor(*nrows) || *ncols > 1e8 || *nrows > 1e8)
-    fail(field, path, "malformed header: ncols and nrows must be whole numbers");
+  // Whole numbers in [1, 1e8] before any conversion to an integer (a huge or
+  // negative count does not fit a long; found by fuzz_ascii_grid).
+  for (const auto& [name, n] : {std::pair{"ncols", *ncols}, std::pair{"nrows", *nrows}})
+    if (n != std::floor(n) || n < 1 || n > 1e8)
+      fail(field, path,
+           std::string("malformed header: ") + name + " " + fmt_num(n) + " must be a whole number from 1 to 100000000");
   if (!(*cellsize > 0)) fail(field, path, "malformed header: cellsize " + fmt_num(*cellsize) + " is not positive");
   const long cols = static_cast<long>(*ncols), rows = static_cast<long>(*nrows);
   check_size(field, path, cols, rows);
@@ -236,6 +240,11 @@ struct DatasetCloser {
   }
 };
 
+// `path` ends in `ext` (lower case, with its dot), whatever the case of the path.
+bool has_extension(const std::string& path, std::string_view ext) {
+  return path.size() >= ext.size() && lower(std::string_view(path).substr(path.size() - ext.size())) == ext;
+}
+
 std::string gdal_message(const char* fallback) {
   const char* m = CPLGetLastErrorMsg();
   return (m && *m) ? std::string(m) : std::string(fallback);
@@ -246,9 +255,17 @@ Terrain load_gdal(const std::string& path, const std::string& field, bool pixel)
   static std::once_flag registered;
   std::call_once(registered, [] { GDALAllRegister(); });
   QuietGdal quiet;
-  GDALDatasetH ds =
-      GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr, nullptr, nullptr);
-  if (!ds) fail_open(field, path, gdal_message("not a raster GDAL can read"));
+  // A .tif or .tiff file is read by GDAL's GeoTIFF driver only: a file of that
+  // name in another format is refused instead of being probed by every driver
+  // (docs/formats.md, "Terrain files"). Any other name: whatever GDAL reads.
+  const char* const tiff_only[] = {"GTiff", nullptr};
+  const bool tiff = has_extension(path, ".tif") || has_extension(path, ".tiff");
+  GDALDatasetH ds = GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
+                               tiff ? tiff_only : nullptr, nullptr, nullptr);
+  if (!ds)
+    fail_open(field, path,
+              tiff ? "not a GeoTIFF (" + gdal_message("GDAL's GeoTIFF driver cannot read it") + ")"
+                   : gdal_message("not a raster GDAL can read"));
   DatasetCloser closer{ds};
 
   const int cols = GDALGetRasterXSize(ds), rows = GDALGetRasterYSize(ds);
@@ -293,10 +310,6 @@ Terrain load_gdal(const std::string& path, const std::string& field, bool pixel)
   return build_terrain(field, path, x0, y0, cell, cols, rows, values, north_first, nodata, float32, pixel);
 }
 
-bool has_asc_extension(const std::string& path) {
-  return path.size() >= 4 && lower(std::string_view(path).substr(path.size() - 4)) == ".asc";
-}
-
 }  // namespace
 
 Terrain load_dem(const std::string& path, const std::string& field, bool pixel) {
@@ -309,7 +322,7 @@ Terrain load_dem(const std::string& path, const std::string& field, bool pixel) 
     // A pipe or a device (/dev/stdin, /dev/zero) could block or never end.
     if (!std::filesystem::is_regular_file(path, ec)) fail_open(field, path, "not a regular file");
   }
-  if (has_asc_extension(path)) return load_ascii_grid(path, field, pixel);
+  if (has_extension(path, ".asc")) return load_ascii_grid(path, field, pixel);
   return load_gdal(path, field, pixel);
 }
 

@@ -218,6 +218,18 @@ TEST(DemGdal, UnreadableFileNamesIt) {
   EXPECT_NE(m2.find("cannot open '" + missing + "': No such file"), std::string::npos) << m2;
 }
 
+TEST(DemGdal, TifNameIsReadAsGeoTiffOnly) {
+  // An ESRI ASCII grid that GDAL's AAIGrid driver reads under another name is
+  // refused under a .tif name (docs/formats.md, "Terrain files").
+  TempDir dir;
+  const std::string grid = "ncols 3\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3\n4 5 6\n7 8 9\n";
+  const Terrain t = load_dem(dir.write("grid.grd", grid), "f");
+  EXPECT_EQ(t.cols(), 3);
+  const std::string tif = dir.write("grid.TIF", grid);
+  const std::string m = input_error([&] { load_dem(tif, "scen.json: terrain.path"); });
+  EXPECT_NE(m.find("scen.json: terrain.path: cannot open '" + tif + "': not a GeoTIFF"), std::string::npos) << m;
+}
+
 TEST(DemGdal, ChristmasIsland) {
   const std::string tif = std::string(EVOPROG_DATA_DIR) + "/dem/christmas-island-5m.tif";
   const Terrain t = load_dem(tif, "f");
