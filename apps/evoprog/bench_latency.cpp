@@ -21,10 +21,12 @@ struct LatencyArgs {
   std::string scenario, preset, planner = "ga", genome, planner_file, deadline;
   std::uint64_t preset_seed = 1, seed = 1;
   int runs = 100;
+  int warmup = 1;
 };
 
 int cmd_bench_latency(const LatencyArgs& a) {
   if (a.runs < 1) throw ConfigError(fmt::format("--runs {}: give at least 1 run", a.runs));
+  if (a.warmup < 0) throw ConfigError(fmt::format("--warmup {}: must be 0 or more", a.warmup));
   std::shared_ptr<const Scenario> scenario;
   if (!a.preset.empty())
     scenario = std::make_shared<const Scenario>(generate_preset(a.preset, a.preset_seed));
@@ -43,13 +45,15 @@ int cmd_bench_latency(const LatencyArgs& a) {
   LatencyOptions opt;
   opt.runs = a.runs;
   opt.first_seed = a.seed;
+  opt.warmup = a.warmup;
   if (!a.deadline.empty()) opt.budget.deadline_s = parse_duration(a.deadline, "--deadline");
   const auto cost = make_cost_model(std::make_shared<const Mission>(scenario));
   const LatencyReport r = measure_latency(planner, cost, opt);
   fmt::print("scenario   {}\n", describe(*scenario));
   fmt::print("planner    {}{}\n", planner.name,
              planner.genome.empty() ? "" : "  genome " + genome_to_hex(parse_genome(planner.genome)));
-  fmt::print("runs       {} (seeds {}..{}){}\n", r.runs, a.seed, a.seed + static_cast<std::uint64_t>(r.runs) - 1,
+  fmt::print("runs       {} (seeds {}..{}, after {} untimed){}\n", r.runs, a.seed,
+             a.seed + static_cast<std::uint64_t>(r.runs) - 1, opt.warmup,
              opt.budget.deadline_s > 0 ? fmt::format(", deadline {:g} ms ({} runs stopped there)",
                                                      opt.budget.deadline_s * 1e3, r.deadline_stops)
                                        : "");
@@ -80,6 +84,8 @@ void add_bench_latency(CLI::App& bench) {
   opt_planner->excludes(opt_genome);
   opt_pfile->excludes(opt_planner)->excludes(opt_genome);
   sub->add_option("--runs", args->runs, "Number of runs")->capture_default_str();
+  sub->add_option("--warmup", args->warmup, "Untimed runs first (seeds before --seed): a replanning program is warm")
+      ->capture_default_str();
   sub->add_option("--seed", args->seed, "User seed of the first run (then +1 per run)")->capture_default_str();
   sub->add_option("--deadline", args->deadline, "Hard wall-clock deadline of every run (e.g. 20ms)");
   // The command runs from its parse callback (main.cpp only creates `bench`):

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "evoprog/api/plan.hpp"
 #include "evoprog/core/error.hpp"
+#include "evoprog/core/memory.hpp"
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/paper_cost.hpp"
 #include "evoprog/planner/engine.hpp"
@@ -213,6 +214,8 @@ struct ClusterGuard {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Planner runs again and again (plan, bench, evolve): keep the heap they free (core/memory.hpp).
+  evoprog::keep_freed_memory();
   const ClusterGuard cluster(argc, argv);
   const bool lead = cluster.ctx.rank == 0;
   CLI::App app{"evoprog: evolutionary path planners for UAVs, and the Evolutionary Programmer that writes them"};

@@ -4,6 +4,7 @@
 // and link evoprog::evoprog (docs/library.md).
 
 #include "evoprog/core/error.hpp"
+#include "evoprog/core/memory.hpp"
 #include "evoprog/core/rng.hpp"
 #include "evoprog/core/vec.hpp"
 

@@ -18,6 +18,7 @@
 
 #include "evoprog/api/plan.hpp"
 #include "evoprog/core/error.hpp"
+#include "evoprog/core/memory.hpp"
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/evaluation/paper_cost.hpp"
@@ -821,6 +822,9 @@ PYBIND11_MODULE(evoprog, m) {
         "after every generation with a dict (generation, best_f_ep, ...); returning False stops the evolution. "
         "Returns an Evolved.");
 
+  m.def("keep_freed_memory", &keep_freed_memory,
+        "Keeps the heap memory a planner run frees for the next run (glibc: no trimming), for steady times when "
+        "planning again and again; for the whole process. Returns False where it does nothing.");
   m.def("decode", &decode_py, py::arg("genome"), "Every slot of a genome: {token: meaning of its value}.");
   m.def(
       "explain", [](const py::handle& g) { return genome_explanation(genome_arg(g)); }, py::arg("genome"),

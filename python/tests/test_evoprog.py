@@ -155,7 +155,6 @@ def test_plan_budget_limits_the_run():
     assert r.generations <= 3 and r.status == "generations"
 
 
-@pytest.mark.skipif(not CLI or not os.path.exists(CLI), reason="no CLI path (EVOPROG_CLI)")
 def test_plan_stop_callback_ends_the_run():
     seen = []
 
@@ -177,6 +176,12 @@ def test_plan_stop_callback_ends_the_run():
         evoprog.plan(planner="ga", stop=broken)
 
 
+def test_keep_freed_memory_runs():
+    assert evoprog.keep_freed_memory() in (True, False)
+    assert evoprog.plan(planner="ga", seed=1, max_generations=2).generations == 2
+
+
+@pytest.mark.skipif(not CLI or not os.path.exists(CLI), reason="no CLI path (EVOPROG_CLI)")
 def test_same_plan_as_the_cli(tmp_path):
     out = tmp_path / "p.json"
     subprocess.run([CLI, "plan", "--seed", "4", "-q", "--output", str(out)], check=True)

@@ -33,6 +33,8 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
   int successes = 0;
   double evaluations = 0;
   const std::string name = cost->mission().scenario().name;
+  for (int w = 1; w <= options.warmup; ++w)
+    (void)plan(planner, cost, name, options.first_seed - static_cast<std::uint64_t>(w), options.budget);
   for (int i = 0; i < r.runs; ++i) {
     const double c0 = thread_cpu_s();
     const PlanResult p = plan(planner, cost, name, options.first_seed + static_cast<std::uint64_t>(i), options.budget);

@@ -22,6 +22,10 @@ struct LatencyOptions {
   int runs = 100;  ///< plans, with user seeds first_seed .. first_seed + runs - 1
   std::uint64_t first_seed = 1;
   PlanBudget budget{};  ///< e.g. a hard deadline (PlanBudget::deadline_s)
+  /// Untimed runs first (seed first_seed - 1, - 2, ...): a program that plans
+  /// in flight has planned before, its pages faulted in and its caches warm;
+  /// the first run of a process is not what it pays per replan (docs/speed.md).
+  int warmup = 1;
 };
 
 /// The percentiles of N runs of one planner on one mission.
