@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -80,7 +81,9 @@ void check_map_extension(const std::string& path, const char* flag) {
 struct PlanArgs {
   std::string scenario, planner = "ga", genome, planner_file, output, map, view, deadline;
   std::uint64_t seed = 1;
-  double seconds = 0;  // --seconds: an ending override of that running time (0 = the planner's own)
+  double seconds = 0;                     // --seconds: an ending override of that running time (0 = the planner's own)
+  std::optional<double> stop_at_fitness;  // --stop-at-fitness F
+  bool stop_on_success = false;
   bool quiet = false;
 };
 
@@ -102,6 +105,11 @@ int cmd_plan(const PlanArgs& a) {
   req.seed = a.seed;
   if (a.seconds > 0) req.budget.ending = ev::EndingOverride{.kind = ev::EndKind::Time, .seconds = a.seconds};
   if (!a.deadline.empty()) req.budget.deadline_s = ev::cli::parse_duration(a.deadline, "--deadline");
+  // Targets that end the run early (planner/stop.hpp): the first one met ends it, with status "target".
+  if (a.stop_on_success) req.budget.stop = req.budget.stop || ev::StopRule::success();
+  if (a.stop_at_fitness && !std::isfinite(*a.stop_at_fitness))
+    throw ev::ConfigError(fmt::format("--stop-at-fitness {}: must be a finite number", *a.stop_at_fitness));
+  if (a.stop_at_fitness) req.budget.stop = req.budget.stop || ev::StopRule::fitness_at_most(*a.stop_at_fitness);
   const ev::PlanResult r = ev::plan(req);
   const std::string& name = r.planner_name;
   const std::string& genome = r.genome;
@@ -242,6 +250,10 @@ int main(int argc, char** argv) {
   plan->add_option("--deadline", pa.deadline,
                    "Hard wall-clock deadline (e.g. 20ms): the run stops there and returns its best path so far; "
                    "the only bound on a --genome");
+  plan->add_flag("--stop-on-success", pa.stop_on_success,
+                 "End the run at the first generation whose best path is a success (status 'target')");
+  plan->add_option("--stop-at-fitness", pa.stop_at_fitness,
+                   "End the run once the best path's fitness F is at most this (status 'target')");
 
   std::string preset, sc_out;
   std::uint64_t sc_seed = 1;

@@ -23,5 +23,16 @@ python3 -c "import json,sys; p=json.load(open('$tmp/p.json')); sys.exit(len(p['w
   { echo "FAIL no path"; fail=1; }
 if "$ep" plan --deadline 5parsecs >"$tmp/out" 2>&1; then echo "FAIL bad deadline accepted"; fail=1; fi
 grep -q -- "--deadline" "$tmp/out" || { echo "FAIL bad deadline message: $(cat "$tmp/out")"; fail=1; }
+# Targets (planner/stop.hpp): the GA ends at its first successful generation,
+# before its own 100, with status "target"; a huge F target ends it at once.
+"$ep" plan --stop-on-success >"$tmp/out" 2>&1 || { echo "FAIL --stop-on-success"; cat "$tmp/out"; fail=1; }
+grep -q "success      yes" "$tmp/out" && grep -Eq "[0-9]+ generations \(target\)" "$tmp/out" ||
+  { echo "FAIL --stop-on-success output: $(cat "$tmp/out")"; fail=1; }
+gens=$(sed -n 's/.* \([0-9]*\) generations (target).*/\1/p' "$tmp/out")
+[ -n "$gens" ] && [ "$gens" -lt 100 ] || { echo "FAIL --stop-on-success ran $gens generations"; fail=1; }
+"$ep" plan --stop-at-fitness 1e9 >"$tmp/out" 2>&1 && grep -q " 0 generations (target)" "$tmp/out" ||
+  { echo "FAIL --stop-at-fitness: $(cat "$tmp/out")"; fail=1; }
+if "$ep" plan --stop-at-fitness nan >"$tmp/out" 2>&1; then echo "FAIL --stop-at-fitness nan accepted"; fail=1; fi
+grep -q -- "--stop-at-fitness" "$tmp/out" || { echo "FAIL nan message: $(cat "$tmp/out")"; fail=1; }
 [ $fail -eq 0 ] && echo "deadline checks pass"
 exit $fail
