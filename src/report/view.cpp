@@ -65,14 +65,12 @@ std::string base64(const unsigned char* p, std::size_t n) {
   return out;
 }
 
-// Little-endian float32 array as base64 (JS: new Float32Array(bytes.buffer)).
-std::string float32_base64(const std::vector<double>& v) {
-  std::vector<unsigned char> bytes(v.size() * 4);
+// Little-endian uint16 array as base64 (JS: new Uint16Array(bytes.buffer)).
+std::string uint16_base64(const std::vector<std::uint16_t>& v) {
+  std::vector<unsigned char> bytes(v.size() * 2);
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const float f = static_cast<float>(v[i]);
-    std::uint32_t u;
-    std::memcpy(&u, &f, 4);
-    for (int b = 0; b < 4; ++b) bytes[4 * i + static_cast<std::size_t>(b)] = static_cast<unsigned char>(u >> (8 * b));
+    bytes[2 * i] = static_cast<unsigned char>(v[i] & 0xffu);
+    bytes[2 * i + 1] = static_cast<unsigned char>(v[i] >> 8);
   }
   return base64(bytes.data(), bytes.size());
 }
@@ -327,7 +325,26 @@ json scenario_json(const Scenario& s, const std::vector<ViewPath>& paths, const 
   terr["triangles"] = grid.mesh.triangles;
   terr["xs"] = xs;
   terr["ys"] = ys;
-  terr["heights"] = float32_base64(hs);
+  // The mesh's heights as 16-bit steps (the page draws them; every number of
+  // a path comes from the full Terrain above): height = q_lo + q * q_step.
+  // With sea, q = 0 is the sea and nothing else; land starts at step 1.
+  {
+    const double qlo = sea ? 0.0 : lo, span = std::max(hi - qlo, 1e-12);
+    const double step = span / 65535.0;
+    std::vector<std::uint16_t> q(hs.size());
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+      const double h = hs[k];
+      if (sea && h <= 0) {
+        q[k] = 0;
+        continue;
+      }
+      const long v = std::lround((h - qlo) / step);
+      q[k] = static_cast<std::uint16_t>(std::clamp(v, sea ? 1L : 0L, 65535L));
+    }
+    terr["heights_u16"] = uint16_base64(q);
+    terr["q_lo"] = qlo;
+    terr["q_step"] = step;
+  }
   terr["min"] = sea ? std::max(0.0, lo) : lo;
   terr["max"] = hi;
   terr["sea"] = sea;

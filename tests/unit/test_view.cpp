@@ -99,7 +99,11 @@ TEST(View, DefaultScenarioPageHoldsItsData) {
   EXPECT_FALSE(d["terrain"]["sea"].get<bool>());
   EXPECT_DOUBLE_EQ(d["terrain"]["ramp_lo"].get<double>(), s.terrain->min_height());
   const auto nx = d["terrain"]["xs"].size(), ny = d["terrain"]["ys"].size();
-  EXPECT_EQ(d["terrain"]["heights"].get<std::string>().size(), (4 * nx * ny + 2) / 3 * 4);  // base64 float32
+  EXPECT_EQ(d["terrain"]["heights_u16"].get<std::string>().size(), (2 * nx * ny + 2) / 3 * 4);  // base64 uint16
+  // The steps give the heights back to half a step: the lowest and highest height exactly.
+  EXPECT_DOUBLE_EQ(d["terrain"]["q_lo"].get<double>(), s.terrain->min_height());
+  EXPECT_NEAR(d["terrain"]["q_lo"].get<double>() + 65535 * d["terrain"]["q_step"].get<double>(),
+              d["terrain"]["max"].get<double>(), 1e-9);
   EXPECT_LE(d["terrain"]["triangles"].get<long>(), 500000);
 }
 
