@@ -269,7 +269,12 @@ Terrain load_gdal(const std::string& path, const std::string& field, bool pixel)
   DatasetCloser closer{ds};
 
   const int cols = GDALGetRasterXSize(ds), rows = GDALGetRasterYSize(ds);
-  if (GDALGetRasterCount(ds) < 1) fail(field, path, "the raster has no band");
+  const int bands = GDALGetRasterCount(ds);
+  if (bands < 1) fail(field, path, "the raster has no band");
+  if (bands > kMaxDemBands)
+    fail(field, path,
+         "the raster has " + std::to_string(bands) + " bands; an elevation model has one (at most " +
+             std::to_string(kMaxDemBands) + " are accepted, band 1 is read)");
   check_size(field, path, cols, rows);
   double gt[6] = {0, 1, 0, 0, 0, 1};
   // Without a geotransform GDAL's default (pixel coordinates) applies.

@@ -9,6 +9,10 @@ namespace evoprog {
 
 /// The most cells an elevation model may have (docs/formats.md, "Limits"): 2^25, 256 MiB of heights.
 inline constexpr std::size_t kMaxDemCells = std::size_t{1} << 25;
+/// At most this many bands in a raster read through GDAL (a DEM has one; band 1
+/// is read). A pixel-interleaved file of thousands of bands makes GDAL read
+/// every band's samples with band 1 (found by fuzz_geotiff: 61 441 bands, over 2 GiB).
+inline constexpr int kMaxDemBands = 16;
 
 /// Reads a DEM into a Terrain. Grid points are the cell centres as the file
 /// states them (origin and cell size in the file's units); rows are reordered so
