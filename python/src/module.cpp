@@ -310,9 +310,6 @@ struct Evolved {
   }
 };
 
-bool genome_like(const std::string& text) {
-  return text.rfind("0x", 0) == 0 || (text.size() == 64 && text.find_first_not_of("01") == std::string::npos);
-}
 bool is_planner_name(const std::string& text) {
   const auto& all = named_planners();
   return std::any_of(all.begin(), all.end(), [&](const NamedPlanner& p) { return p.name == text; });
@@ -349,7 +346,7 @@ ResolvedPlanner planner_arg(const py::handle& h) {
     const bool path_object = !py::isinstance<py::str>(h);
     if (!path_object && is_planner_name(text))
       c.name = text;
-    else if (!path_object && genome_like(text))
+    else if (!path_object && looks_like_genome(text))
       c.genome = parse_genome(text);
     else if (path_object || text.find('/') != std::string::npos || (text.size() > 5 && text.ends_with(".json")))
       c.planner_file = text;
@@ -444,7 +441,7 @@ py::dict record_dict(const GenerationRecord& r) {
 
 /// The on-board planner of an evolution: a registry name the genome expresses, or a genome.
 std::pair<std::uint64_t, std::string> onboard_arg(const py::handle& h) {
-  if (py::isinstance<py::str>(h) && !genome_like(h.cast<std::string>())) {
+  if (py::isinstance<py::str>(h) && !looks_like_genome(h.cast<std::string>())) {
     const NamedPlanner& np = find_planner(h.cast<std::string>());
     if (np.is_peer() || !encodable(np.spec))
       throw ConfigError("onboard: " + np.name + " uses an operator outside the genome; give a genome planner");

@@ -144,9 +144,7 @@ std::string resume_checkpoint(Programmer& prog, const std::string& path, const j
 }
 
 Onboard resolve_onboard(const std::string& text, const std::string& flag) {
-  const bool genome_like =
-      text.rfind("0x", 0) == 0 || (text.size() == 64 && text.find_first_not_of("01") == std::string::npos);
-  if (genome_like) return {parse_genome(text), ""};
+  if (looks_like_genome(text)) return {parse_genome(text), ""};
   const NamedPlanner& np = find_planner(text);
   if (!encodable(np.spec))
     throw ConfigError(

@@ -165,6 +165,10 @@ std::string genome_to_string(std::uint64_t g) {
 
 std::string genome_to_hex(std::uint64_t g) { return fmt::format("0x{:016x}", g); }
 
+bool looks_like_genome(const std::string& text) {
+  return text.rfind("0x", 0) == 0 || (text.size() == 64 && text.find_first_not_of("01") == std::string::npos);
+}
+
 std::uint64_t parse_genome(const std::string& text) {
   if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) {
     const std::string h = text.substr(2);

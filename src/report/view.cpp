@@ -177,10 +177,13 @@ json path_json(const Scenario& s, const ViewPath& vp, std::size_t index, const L
   p["colour"] = css(detail::kPalette[index % detail::kPalette.size()]);
   std::vector<double> xs, ys, zs, ground, clearance, required;
   std::vector<std::string> threat(m);
+  // 3-D length of the segment from waypoint k to k + 1.
+  const auto segment = [&w](std::size_t k) {
+    const double dx = w.x[k + 1] - w.x[k], dy = w.y[k + 1] - w.y[k], dz = w.z[k + 1] - w.z[k];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  };
   double length = 0;
-  for (std::size_t k = 0; k + 1 < m; ++k)
-    length += std::sqrt((w.x[k + 1] - w.x[k]) * (w.x[k + 1] - w.x[k]) + (w.y[k + 1] - w.y[k]) * (w.y[k + 1] - w.y[k]) +
-                        (w.z[k + 1] - w.z[k]) * (w.z[k + 1] - w.z[k]));
+  for (std::size_t k = 0; k + 1 < m; ++k) length += segment(k);
   // The required clearance is the cost model's funnel (docs/model.md, "Take-off
   // and landing") for this path's own start and goal.
   double to_len = 0, ld_len = 0;
@@ -254,9 +257,7 @@ json path_json(const Scenario& s, const ViewPath& vp, std::size_t index, const L
     }
     if (in_zone) ++inside;
     threat[k] = std::move(th);
-    if (k + 1 < m)
-      along += std::sqrt((w.x[k + 1] - w.x[k]) * (w.x[k + 1] - w.x[k]) + (w.y[k + 1] - w.y[k]) * (w.y[k + 1] - w.y[k]) +
-                         (w.z[k + 1] - w.z[k]) * (w.z[k + 1] - w.z[k]));
+    if (k + 1 < m) along += segment(k);
   }
   p["x"] = xs;
   p["y"] = ys;

@@ -10,6 +10,7 @@
 #include "evoprog/planner/stop.hpp"
 #include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
+#include "test_helpers.hpp"
 
 namespace evoprog {
 namespace {
@@ -71,9 +72,7 @@ TEST(StopRule, RefusesLimitsThatNeverMeanAnything) {
   EXPECT_THROW(StopRule::when({}), ConfigError);
 }
 
-std::shared_ptr<const CostModel> default_cost() {
-  return make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario())));
-}
+std::shared_ptr<const CostModel> default_cost() { return testing::default_missions()[0]; }
 
 TEST(StopRule, EndsTheGa) {
   const auto cost = default_cost();

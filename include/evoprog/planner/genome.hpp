@@ -52,6 +52,9 @@ std::string genome_to_hex(std::uint64_t genome);
 /// Parses 64 characters of 0/1 or 0x + 1..16 hex digits; throws ConfigError
 /// naming the text and what is wrong with it.
 std::uint64_t parse_genome(const std::string& text);
+/// True when `text` is written as a genome ("0x..." or 64 characters of 0/1)
+/// rather than a planner's name; parse_genome says whether it is a valid one.
+bool looks_like_genome(const std::string& text);
 
 /// The value of field `f` in `genome`.
 unsigned field_value(std::uint64_t genome, const GenomeField& f);
