@@ -32,10 +32,13 @@ endif()
 # libFuzzer targets of the readers (tests/fuzz, docs/robustness.md): clang only;
 # the whole build is instrumented so that the library's code is fuzzed too.
 option(EVOPROG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# "undefined" alone runs the GeoTIFF reader several times faster: ASan's
+# allocator maps and unmaps each of libgeotiff's 256 KiB key tables (docs/robustness.md).
+set(EVOPROG_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build")
 if(EVOPROG_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+  add_compile_options(-fsanitize=fuzzer-no-link,${EVOPROG_FUZZ_SANITIZERS} -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=${EVOPROG_FUZZ_SANITIZERS})
 endif()
 
 find_package(nlohmann_json 3 REQUIRED)

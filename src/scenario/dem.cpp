@@ -103,18 +103,18 @@ Terrain build_terrain(const std::string& field, const std::string& path, double 
   return Terrain(x0, y0, cell, cols, rows, std::move(h));
 }
 
-void check_size(const std::string& field, const std::string& path, long cols, long rows) {
+void check_size(const std::string& field, const std::string& path, long cols, long rows, std::size_t max_cells) {
   if (cols < 2 || rows < 2)
     fail(field, path, "fewer than 2x2 cells (" + std::to_string(cols) + " x " + std::to_string(rows) + ")");
-  if (static_cast<double>(cols) * static_cast<double>(rows) > static_cast<double>(kMaxDemCells))
+  if (static_cast<double>(cols) * static_cast<double>(rows) > static_cast<double>(max_cells))
     fail(field, path,
-         std::to_string(cols) + " x " + std::to_string(rows) + " cells, more than the " + std::to_string(kMaxDemCells) +
+         std::to_string(cols) + " x " + std::to_string(rows) + " cells, more than the " + std::to_string(max_cells) +
              " an elevation model may have");
 }
 
 // ESRI ASCII grid: a header of "key value" lines, then nrows rows of ncols
 // values, the first row being the northernmost.
-Terrain load_ascii_grid(const std::string& path, const std::string& field, bool pixel) {
+Terrain load_ascii_grid(const std::string& path, const std::string& field, bool pixel, std::size_t max_cells) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail_open(field, path, std::strerror(errno));
   std::ostringstream buf;
@@ -188,7 +188,7 @@ Terrain load_ascii_grid(const std::string& path, const std::string& field, bool 
            std::string("malformed header: ") + name + " " + fmt_num(n) + " must be a whole number from 1 to 100000000");
   if (!(*cellsize > 0)) fail(field, path, "malformed header: cellsize " + fmt_num(*cellsize) + " is not positive");
   const long cols = static_cast<long>(*ncols), rows = static_cast<long>(*nrows);
-  check_size(field, path, cols, rows);
+  check_size(field, path, cols, rows, max_cells);
 
   const std::size_t expected = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
   std::vector<double> values;
@@ -251,7 +251,7 @@ std::string gdal_message(const char* fallback) {
 }
 
 // GeoTIFF and anything else GDAL reads as a raster: band 1 as float64.
-Terrain load_gdal(const std::string& path, const std::string& field, bool pixel) {
+Terrain load_gdal(const std::string& path, const std::string& field, bool pixel, std::size_t max_cells) {
   static std::once_flag registered;
   std::call_once(registered, [] { GDALAllRegister(); });
   QuietGdal quiet;
@@ -275,7 +275,7 @@ Terrain load_gdal(const std::string& path, const std::string& field, bool pixel)
     fail(field, path,
          "the raster has " + std::to_string(bands) + " bands; an elevation model has one (at most " +
              std::to_string(kMaxDemBands) + " are accepted, band 1 is read)");
-  check_size(field, path, cols, rows);
+  check_size(field, path, cols, rows, max_cells);
   double gt[6] = {0, 1, 0, 0, 0, 1};
   // Without a geotransform GDAL's default (pixel coordinates) applies.
   if (GDALGetGeoTransform(ds, gt) != CE_None) {
@@ -317,7 +317,7 @@ Terrain load_gdal(const std::string& path, const std::string& field, bool pixel)
 
 }  // namespace
 
-Terrain load_dem(const std::string& path, const std::string& field, bool pixel) {
+Terrain load_dem(const std::string& path, const std::string& field, bool pixel, std::size_t max_cells) {
   {
     // One check for every format, so that a missing file reads the same.
     std::ifstream probe(path, std::ios::binary);
@@ -327,8 +327,8 @@ Terrain load_dem(const std::string& path, const std::string& field, bool pixel) 
     // A pipe or a device (/dev/stdin, /dev/zero) could block or never end.
     if (!std::filesystem::is_regular_file(path, ec)) fail_open(field, path, "not a regular file");
   }
-  if (has_extension(path, ".asc")) return load_ascii_grid(path, field, pixel);
-  return load_gdal(path, field, pixel);
+  if (has_extension(path, ".asc")) return load_ascii_grid(path, field, pixel, max_cells);
+  return load_gdal(path, field, pixel, max_cells);
 }
 
 }  // namespace evoprog

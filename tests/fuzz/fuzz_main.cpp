@@ -5,7 +5,15 @@
 #include <cstdlib>
 #include <exception>
 
+#include "evoprog/core/memory.hpp"
 #include "targets.hpp"
+
+// As the CLI does at start: freed memory stays for the next input, instead of
+// being faulted in again (most of the GeoTIFF reader's time under UBSan alone).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  (void)evoprog::keep_freed_memory();
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

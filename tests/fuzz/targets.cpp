@@ -30,6 +30,9 @@ namespace evoprog::fuzz {
 
 namespace {
 
+/// 256 x 256 cells: every corpus file and any small DEM fits.
+constexpr std::size_t kFuzzDemCells = std::size_t{1} << 16;
+
 std::string text_of(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
@@ -72,7 +75,11 @@ void read(const std::string& target, const std::uint8_t* data, std::size_t size)
   } else if (target == "ascii_grid") {
     (void)load_dem(scratch_file(data, size, ".asc"), "fuzz: terrain.path");
   } else if (target == "geotiff") {
-    (void)load_dem(scratch_file(data, size, ".tif"), "fuzz: terrain.path");
+    // The one difference from the CLI's reader: rasters above kFuzzDemCells are
+    // refused (the same check as kMaxDemCells'), because a mutated header that
+    // declares millions of cells makes GDAL zero-fill up to 256 MiB per input
+    // and holds the fuzzer at ~460 inputs/s (docs/robustness.md).
+    (void)load_dem(scratch_file(data, size, ".tif"), "fuzz: terrain.path", false, kFuzzDemCells);
   } else if (target == "planner_file") {
     (void)planner_file_from_json(parse_json_text(text_of(data, size), "planner.json"), "planner.json");
   } else if (target == "plan") {

@@ -208,6 +208,18 @@ TEST(DemGdal, ReadsWhatTheAsciiParserReads) {
   EXPECT_EQ(g.heights(), a.heights());
 }
 
+TEST(DemLimits, MaxCellsIsHonouredByBothReaders) {
+  // 4 x 3 = 12 cells: read under a limit of 12, refused under 11 (the limit
+  // the GeoTIFF fuzzer lowers, docs/robustness.md), by the ASCII and GDAL paths.
+  TempDir dir;
+  for (const std::string name : {"g.asc", "g.grid"}) {
+    const std::string file = dir.write(name, kAsc);
+    EXPECT_EQ(load_dem(file, "f", false, 12).cols(), 4) << name;
+    const std::string m = input_error([&] { load_dem(file, "f", false, 11); });
+    EXPECT_NE(m.find("4 x 3 cells, more than the 11 an elevation model may have"), std::string::npos) << name << m;
+  }
+}
+
 TEST(DemGdal, UnreadableFileNamesIt) {
   TempDir dir;
   const std::string junk = dir.write("junk.tif", "this is not a raster");

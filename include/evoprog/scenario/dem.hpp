@@ -20,6 +20,9 @@ inline constexpr int kMaxDemBands = 16;
 /// Throws InputError naming `field` (e.g. "scenario.json: terrain.path") and the file.
 /// `pixel`: SPSO's pixel coordinates instead (x = column 1..cols, y = row
 /// 1..rows in stored order, spacing 1; no-data and negative heights 0).
-Terrain load_dem(const std::string& path, const std::string& field, bool pixel = false);
+/// `max_cells`: a raster of more cells is refused before its heights are read
+/// (kMaxDemCells; the GeoTIFF fuzzer lowers it, docs/robustness.md).
+Terrain load_dem(const std::string& path, const std::string& field, bool pixel = false,
+                 std::size_t max_cells = kMaxDemCells);
 
 }  // namespace evoprog
