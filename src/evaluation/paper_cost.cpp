@@ -7,15 +7,7 @@
 #include <numbers>
 #include <utility>
 
-// The array passes are compiled twice, for AVX2 and for the x86-64 baseline,
-// and the loader picks one per machine (GCC function multi-versioning). Both
-// give bit-identical results: the passes are element-wise, with no
-// reassociation and no contraction into FMA (-ffp-contract=off).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(EVOPROG_NO_CLONES)
-#define EVOPROG_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define EVOPROG_VECTOR_CLONES
-#endif
+#include "../core/vector_clones.hpp"
 
 namespace evoprog {
 namespace {
@@ -147,16 +139,17 @@ EVOPROG_VECTOR_CLONES void turning_pass(const double* __restrict X, const double
 /// Scratch arrays of one evaluation, on the stack up to 1024 waypoints.
 struct Scratch {
   static constexpr int kStack = 1024;
-  double buf[6 * kStack];
+  double buf[7 * kStack];
   std::vector<double> heap;
-  double *ground, *seg, *climb, *glide, *turn, *flag;
+  double *ground, *seg, *climb, *glide, *turn, *flag, *along;
   explicit Scratch(int m) {
     double* b = buf;
     if (m > kStack) {
-      heap.resize(6 * static_cast<std::size_t>(m));
+      heap.resize(7 * static_cast<std::size_t>(m));
       b = heap.data();
     }
-    ground = b, seg = b + m, climb = b + 2 * m, glide = b + 3 * m, turn = b + 4 * m, flag = b + 5 * m;
+    ground = b, seg = b + m, climb = b + 2 * m, glide = b + 3 * m, turn = b + 4 * m, flag = b + 5 * m,
+    along = b + 6 * m;
   }
 };
 
@@ -184,30 +177,46 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   segment_pass(X, Y, Z, m, tiny, seg, cv, gv);
   turning_pass(X, Y, m, tiny, tv);
 
-  double total = 0, climb = 0, glide = 0, turning = 0;
+  // The ground under every waypoint, in one vectorised pass.
+  terrain.heights_at(X, Y, m, G);
+
+  // One serial pass for every sum, each in path order as the equations write
+  // it (so the same bits as one loop per sum), the chains side by side: path
+  // length with its prefix S (the along-path distance of each waypoint), turning
+  // (tv[0] = 0 adds nothing), flight altitude (eq. `flight_altitude`, waypoints
+  // 2..m), and the largest climb and glide violations.
+  double* __restrict S = sp.along;
+  tv[0] = 0.0;
+  double total = 0, climb = 0, glide = 0, turning = 0, altitude = 0;
   for (int k = 0; k < m - 1; ++k) {
+    S[k] = total;
     total += seg[k];
+    turning += tv[k];
+    altitude += k > 0 ? std::max(0.0, Z[k] - G[k]) : 0.0;
     climb = std::max(climb, cv[k]);
     glide = std::max(glide, gv[k]);
   }
-  for (int i = 1; i < m - 1; ++i) turning += tv[i];
+  S[m - 1] = total;
+  altitude += m > 1 ? std::max(0.0, Z[m - 1] - G[m - 1]) : 0.0;
 
-  // One pass over the ground: flight altitude (eq. `flight_altitude`) and g3
-  // with take-off and landing. The required clearance rises from 0 at the start
-  // to H over the take-off length and falls back to 0 over the landing length
-  // (docs/model.md, "Take-off and landing").
+  // g3 with take-off and landing: the required clearance rises from 0 at the
+  // start to H over the take-off length and falls back to 0 over the landing
+  // length (docs/model.md, "Take-off and landing").
   const double inv_to = H / std::max(takeoff_length(total), tiny);
   const double inv_ld = H / std::max(landing_length(total), tiny);
-  double altitude = 0, min_height = -1e300, s_along = 0;
-  for (int k = 0; k < m; ++k) {
-    const double ground = terrain.height(X[k], Y[k]);
-    G[k] = ground;
-    const double clearance = Z[k] - ground;
-    altitude += k > 0 ? std::max(0.0, clearance) : 0.0;
-    const double req = std::min(H, std::min(s_along * inv_to, (total - s_along) * inv_ld));
-    min_height = std::max(min_height, std::max(req, 0.0) - clearance);
-    s_along += k < m - 1 ? seg[k] : 0.0;
-  }
+  // The largest shortfall, over four lanes: max is exact in any order (NaN
+  // skipped and -0 taken as 0 by the clamp below, as in one lane), so the lanes
+  // give the same bits and the loop vectorises.
+  auto shortfall = [&](int k) {
+    const double req = std::min(H, std::min(S[k] * inv_to, (total - S[k]) * inv_ld));
+    return std::max(req, 0.0) - (Z[k] - G[k]);
+  };
+  double lane[4] = {-1e300, -1e300, -1e300, -1e300};
+  int k4 = 0;
+  for (; k4 + 4 <= m; k4 += 4)
+    for (int l = 0; l < 4; ++l) lane[l] = std::max(lane[l], shortfall(k4 + l));
+  for (; k4 < m; ++k4) lane[0] = std::max(lane[0], shortfall(k4));
+  const double min_height = std::max(std::max(lane[0], lane[1]), std::max(lane[2], lane[3]));
   const double ddx = X[m - 1] - X[0], ddy = Y[m - 1] - Y[0], ddz = Z[m - 1] - Z[0];
   out.f.length = total / std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
   out.f.altitude = altitude / m;

@@ -38,6 +38,10 @@ class Terrain {
     return r0[0] + a * (hc - r0[0]) + b * (r1[1] - hc);
   }
 
+  /// height(xs[k], ys[k]) into out[k] for k < n, bit for bit, in one
+  /// vectorised pass (the cost model's ground under every waypoint).
+  void heights_at(const double* xs, const double* ys, int n, double* out) const;
+
   double x0() const { return x0_; }
   double y0() const { return y0_; }
   double spacing() const { return s_; }
