@@ -194,7 +194,14 @@ Evolved evolve_on(const std::vector<std::shared_ptr<const CostModel>>& missions,
   auto evaluator = make_thread_evaluator(missions, o, opt.threads);
   Programmer prog(o, *evaluator);
   prog.run([&](const GenerationRecord& r) { tick(r.elapsed_s); });
-  const auto [best, rescored] = prog.finalize(o.final_candidates, o.final_repeats);
+  // The re-scoring of the finalists is inside the budget (Programmer::done);
+  // the progress line keeps counting through it.
+  const double evolved_s = prog.log().empty() ? 0.0 : prog.log().back().elapsed_s;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto [best, rescored] = prog.finalize(
+      o.final_candidates, o.final_repeats,
+      [&](int, int) { tick(evolved_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()); },
+      std::max(1, (o.final_candidates + 7) / 8));
   Evolved e;
   e.genome = best;
   e.opt = o;

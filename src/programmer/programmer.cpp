@@ -347,20 +347,31 @@ bool Programmer::done() const {
          eval_.agree(elapsed_before_ + (wall_now() - t0_) + finalize_estimate_s() >= opt_.budget_s);
 }
 
-double Programmer::finalize_estimate_s() const {
-  // Wall time per run so far, times the runs of finalize(): final_candidates
-  // genomes x final_repeats x missions (a genome's first block is missions x repeats runs).
+double Programmer::finalize_estimate_s() const { return finalize_estimate_s(elapsed_before_ + (wall_now() - t0_)); }
+
+double Programmer::finalize_estimate_s(double elapsed) const {
+  // finalize() runs final_candidates genomes x final_repeats x missions (a
+  // genome's first block is missions x repeats runs). The finalists are the
+  // best genomes, often the slowest too (big populations, repair): each is
+  // costed at its own mean run time, converted to this evolution's wall time
+  // by the ratio of wall time so far to the summed run times of every run so
+  // far (threads, overheads and the model's blind spots included).
   long runs = 0;
   int per_block = 0;
+  double work = 0;
   for (const auto& [g, sc] : cache_) {
     runs += sc.runs;
+    work += sc.runs * sc.time_s;
     per_block = per_block == 0 ? sc.runs : std::min(per_block, sc.runs);
   }
   if (runs <= 0 || per_block <= 0) return 0;
-  const double per_run = (elapsed_before_ + (wall_now() - t0_)) / static_cast<double>(runs);
   const double missions = static_cast<double>(per_block) / std::max(1, opt_.repeats);
-  const int k = std::min(opt_.final_candidates, static_cast<int>(cache_.size()));
-  return per_run * k * opt_.final_repeats * missions;
+  const double finalist_runs = opt_.final_repeats * missions;
+  const std::vector<std::uint64_t> top = top_genomes(opt_.final_candidates);
+  if (!(work > 0)) return elapsed / static_cast<double>(runs) * static_cast<double>(top.size()) * finalist_runs;
+  double finalists = 0;
+  for (std::uint64_t g : top) finalists += cache_.at(g).time_s;
+  return finalists * finalist_runs * (elapsed / work);
 }
 
 void Programmer::step() {

@@ -273,6 +273,55 @@ TEST(Programmer, FixedFieldsAreHeldInEveryGenome) {
   }
 }
 
+/// Scores like RecordingEvaluator, but the better half of the genomes (F below
+/// 1.5) runs 20 times longer: EP's finalists are often its slowest planners.
+class SlowBestEvaluator final : public GenomeEvaluator {
+ public:
+  explicit SlowBestEvaluator(ProgrammerOptions o) : opt_(o) {}
+  using GenomeEvaluator::evaluate;
+  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>&, int repeats,
+                std::vector<GenomeScore>& out) override {
+    out.clear();
+    for (const std::uint64_t g : genomes) {
+      std::vector<RunOutcome> runs;
+      const double f = 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
+      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, true, f < 1.5 ? 0.02 : 0.001, 10));
+      out.push_back(aggregate_runs(runs, opt_));
+    }
+  }
+  std::string name() const override { return "slow-best"; }
+
+ private:
+  ProgrammerOptions opt_;
+};
+
+TEST(Programmer, FinalizeEstimateCostsTheFinalistsAtTheirOwnRunTime) {
+  // The budget keeps finalize()'s time in reserve. An estimate from the mean
+  // run time of the whole evolution undercounted it when the finalists were
+  // slow: a 60 s `bench` evolution stopped at 25 s and re-scored for minutes.
+  ProgrammerOptions o = small();
+  o.generations = 3;
+  o.w1 = 1, o.w2 = 0;  // F_EP by fitness alone, so that the finalists are the slow genomes
+  o.final_candidates = 3;
+  o.final_repeats = 4;
+  SlowBestEvaluator ev(o);
+  Programmer p(o, ev);
+  p.run();
+  const std::vector<std::uint64_t> all = p.top_genomes(1 << 20), top = p.top_genomes(o.final_candidates);
+  ASSERT_EQ(top.size(), 3u);
+  long runs = 0;
+  double work = 0, finalists = 0;
+  for (const std::uint64_t g : all) runs += p.score_of(g).runs, work += p.score_of(g).runs * p.score_of(g).time_s;
+  for (const std::uint64_t g : top) {
+    EXPECT_DOUBLE_EQ(p.score_of(g).time_s, 0.02);  // the finalists are the slow ones
+    finalists += p.score_of(g).time_s;
+  }
+  const double elapsed = 2.0, per_genome = o.final_repeats * 1.0;  // one mission
+  EXPECT_NEAR(p.finalize_estimate_s(elapsed), finalists * per_genome * elapsed / work, 1e-12);
+  // Well above what the mean run time of the evolution predicts.
+  EXPECT_GT(p.finalize_estimate_s(elapsed), 1.3 * elapsed / static_cast<double>(runs) * 3 * per_genome);
+}
+
 TEST(Programmer, FixedFieldErrorsNameTheItem) {
   EXPECT_THROW(parse_fixed_fields({"#I"}), ConfigError);
   try {

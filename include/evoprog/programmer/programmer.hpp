@@ -217,9 +217,12 @@ class Programmer {
   /// (the master seed), blocks 1.. are the resampling rounds.
   std::uint64_t resample_seed(int block) const;
   long evaluations() const { return evaluations_; }
-  /// The wall time finalize(final_candidates, final_repeats) is expected to take,
-  /// from the time per run so far; the budget keeps it in reserve.
+  /// The wall time finalize(final_candidates, final_repeats) is expected to take:
+  /// each finalist's mean run time, scaled by the ratio of the wall time so
+  /// far to the summed run times so far; the budget keeps it in reserve.
   double finalize_estimate_s() const;
+  /// The same after `elapsed_s` of wall time.
+  double finalize_estimate_s(double elapsed_s) const;
 
   /// The whole state as JSON text, and back (checkpoints).
   std::string save_state() const;
