@@ -65,6 +65,7 @@ Planner::Planner(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost,
   sl.decay = decay_factor(spec_);
   pop_status_.resize(pc);
   t0_ = std::chrono::steady_clock::now();
+  deadline_.bind_model_clock([this] { return model_time_s(); });
   pops_.resize(pc);
   for (std::size_t j = 0; j < pops_.size(); ++j)
     exploiters_.push_back(make_exploiter(spec_.exploit, spec_.exploit_param));

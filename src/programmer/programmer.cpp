@@ -17,6 +17,7 @@
 #include "evoprog/core/error.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/scenario/io.hpp"
+#include "evoprog/search/deadline.hpp"
 
 namespace evoprog {
 
@@ -96,12 +97,23 @@ std::uint64_t mutate_genome(std::uint64_t g, double rate, Rng& rng) {
 /// as in the paper's comparison (docs/programmer.md).
 constexpr double kFailurePenalty = 20.0;
 
+/// The run limit is checked between generations; a genome whose one
+/// generation is a large multiple of it (ten populations of 600, hundreds of
+/// waypoints) would overshoot it many times over and hold up a whole cluster.
+/// Under the model clock its run is cut inside the generation at this many
+/// run limits of model time (docs/programmer.md, "The run limit").
+constexpr double kRunCapFactor = 2.0;
+
 RunOutcome run_genome(std::uint64_t genome, const std::shared_ptr<const CostModel>& mission, int mission_index,
                       std::uint64_t seed_base, int repetition, const ProgrammerOptions& opt) {
   const double c0 = thread_cpu_s();
-  Planner p(decode(genome), mission, job_seed(seed_base, genome, mission_index, repetition), run_clock(opt));
+  const PlannerSpec spec = decode(genome);
+  const StopCondition limit = run_limit(opt);
+  Deadline cap;
+  if (opt.time == TimeMode::Model && limit.max_seconds > 0) cap = cap.with_model_cap(kRunCapFactor * limit.max_seconds);
+  Planner p(spec, mission, job_seed(seed_base, genome, mission_index, repetition), run_clock(opt), std::nullopt, cap);
   p.set_model_rates(opt.model_rates);
-  p.run(run_limit(opt));
+  p.run(limit);
   const double cpu = thread_cpu_s() - c0;
   return {p.best().eval, opt.time == TimeMode::Model ? p.model_time_s() : cpu, p.evaluations()};
 }
@@ -459,17 +471,24 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   std::vector<GenomeScore> fresh;
   // In chunks for the progress; a genome's fresh score depends only on
   // (seed, genome), so the chunks give the scores one batch would.
+  // The budget covers the re-scoring: the finalists come best first, and once
+  // the next chunk would end past the budget (as long as the last one took)
+  // the rest are left out; the first chunk always runs.
   const std::size_t step = chunk > 0 ? static_cast<std::size_t>(chunk) : top.size();
+  double last_chunk_s = 0;
   for (std::size_t at = 0; at < top.size(); at += step) {
+    const double now = elapsed_before_ + (wall_now() - t0_);
+    if (at > 0 && started_ && opt_.budget_s > 0 && eval_.agree(now + last_chunk_s > opt_.budget_s)) break;
     const std::vector<std::uint64_t> part(top.begin() + static_cast<long>(at),
                                           top.begin() + static_cast<long>(std::min(top.size(), at + step)));
     std::vector<GenomeScore> got;
     eval_.evaluate(part, rescore_seed(), repeats, got);
     fresh.insert(fresh.end(), got.begin(), got.end());
+    last_chunk_s = elapsed_before_ + (wall_now() - t0_) - now;
     if (progress) progress(static_cast<int>(fresh.size()), static_cast<int>(top.size()));
   }
   std::size_t best = 0;
-  for (std::size_t i = 1; i < top.size(); ++i)
+  for (std::size_t i = 1; i < fresh.size(); ++i)
     if (fresh[i].f_ep > fresh[best].f_ep) best = i;
   return {top[best], fresh[best]};
 }

@@ -322,6 +322,49 @@ TEST(Programmer, FinalizeEstimateCostsTheFinalistsAtTheirOwnRunTime) {
   EXPECT_GT(p.finalize_estimate_s(elapsed), 1.3 * elapsed / static_cast<double>(runs) * 3 * per_genome);
 }
 
+TEST(Programmer, ARunIsCutInsideAGenerationAtTwiceTheRunLimit) {
+  // 10 populations of 600, 500 generations, greedy repair: its initial
+  // populations alone are worth more model time than twice the run limit of
+  // E_t = 0.5 ms (5 E_t = 2.5 ms), which is checked only between generations.
+  ProgrammerOptions o = small();
+  o.expected_time_s = 0.0005;
+  const std::uint64_t big = 0x3e00000007000400ULL;
+  ASSERT_EQ(population_count(decode(big)) * population_size(decode(big)), 6000);
+  const RunOutcome r = run_genome(big, missions()[0], 0, o.seed, 0, o);
+  EXPECT_LE(r.time_s, 2 * 5 * o.expected_time_s * 1.05);  // 8 evaluations between two reads of the clock
+  EXPECT_GT(r.time_s, 2 * 5 * o.expected_time_s);
+  EXPECT_LT(r.evaluations, 6000);  // cut while building the initial populations
+  // Under measured time (TimeMode::Measured) no model cap applies: the same run
+  // evaluates every initial individual (its generations are bounded by the run limit).
+  ProgrammerOptions w = o;
+  w.time = TimeMode::Measured;
+  w.expected_time_s = 1e-6;
+  EXPECT_GE(run_genome(big, missions()[0], 0, w.seed, 0, w).evaluations, 6000);
+}
+
+TEST(Programmer, FinalizeStopsAtTheBudget) {
+  // A budget already spent: the first chunk of finalists is re-scored, the
+  // rest are left out and the best re-scored one wins; without a budget every
+  // finalist is re-scored.
+  for (const bool budget : {true, false}) {
+    ProgrammerOptions o = small();
+    o.generations = 2;
+    o.budget_s = budget ? 1e-9 : 0.0;
+    RecordingEvaluator ev(o);
+    Programmer p(o, ev);
+    p.run();
+    const std::size_t before = ev.seen.size();
+    std::vector<int> done;
+    const auto [best, score] = p.finalize(
+        4, 2, [&](int d, int) { done.push_back(d); }, 1);
+    EXPECT_EQ(ev.seen.size() - before, budget ? 1u : 4u);
+    EXPECT_EQ(done, budget ? std::vector<int>{1} : std::vector<int>({1, 2, 3, 4}));
+    if (budget) {
+      EXPECT_EQ(best, p.top_genomes(1)[0]);
+    }
+  }
+}
+
 TEST(Programmer, FixedFieldErrorsNameTheItem) {
   EXPECT_THROW(parse_fixed_fields({"#I"}), ConfigError);
   try {

@@ -2,14 +2,19 @@
 // A hard wall-clock deadline for one planner run (PlanBudget::deadline_s,
 // `evoprog plan --deadline`; docs/speed.md). The engine polls it inside a
 // generation, every few evaluations and between operators, so that a run of
-// any planner stops within a fraction of a millisecond of it.
+// any planner stops within a fraction of a millisecond of it. The same
+// mechanism caps a run's model time (EP's runs under the model clock,
+// docs/programmer.md "The run limit").
 #include <chrono>
+#include <functional>
+#include <utility>
 
 #include "evoprog/evaluation/evaluation.hpp"
 
 namespace evoprog {
 
-/// A steady-clock instant after which a run stops; default-constructed = none.
+/// A steady-clock instant after which a run stops, and/or a model time after
+/// which it stops; default-constructed = none.
 class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
@@ -23,18 +28,29 @@ class Deadline {
     if (!(seconds > 0)) return {};
     return Deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
   }
+  /// This deadline, and also expired once the run's model time passes
+  /// `seconds` (none when seconds <= 0): a cap on the work, the same on every
+  /// machine. The run binds its model clock with bind_model_clock().
+  Deadline with_model_cap(double seconds) const {
+    Deadline d = *this;
+    d.model_cap_s_ = seconds > 0 ? seconds : 0;
+    return d;
+  }
+  /// The model clock that a model cap reads (the planner's model_time_s).
+  void bind_model_clock(std::function<double()> model_now) { model_now_ = std::move(model_now); }
 
-  bool set() const { return set_; }
+  bool set() const { return set_ || model_cap_s_ > 0; }
   /// True once the deadline has passed (as last read; never true when unset).
   bool expired() const { return expired_; }
-  /// Reads the clock now; true once the deadline has passed.
+  /// Reads the clocks now; true once the deadline has passed.
   bool check() {
-    if (set_ && !expired_ && Clock::now() >= at_) expired_ = true;
+    if (!expired_ && ((set_ && Clock::now() >= at_) || (model_cap_s_ > 0 && model_now_ && model_now_() > model_cap_s_)))
+      expired_ = true;
     return expired_;
   }
-  /// Reads the clock every kPollEvery calls (evaluations); true once the deadline has passed.
+  /// Reads the clocks every kPollEvery calls (evaluations); true once the deadline has passed.
   bool poll() {
-    if (!set_ || expired_) return expired_;
+    if (!set() || expired_) return expired_;
     if (++calls_ < kPollEvery) return false;
     calls_ = 0;
     return check();
@@ -45,6 +61,8 @@ class Deadline {
   bool set_ = false;
   bool expired_ = false;
   int calls_ = 0;
+  double model_cap_s_ = 0;
+  std::function<double()> model_now_;
 };
 
 /// The score of a candidate that the deadline left unevaluated: every
