@@ -240,7 +240,8 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
       ->capture_default_str();
   sub.add_option("--budget", a.budget,
                  "Wall-time limit of the whole run: the generations and the re-scoring of the finalists (kept in "
-                 "reserve, estimated from the time per run); 60s, 5m, 500ms or seconds (0 = none)")
+                 "reserve, estimated from each finalist's time per run; the re-scoring stops at the budget); 60s, "
+                 "5m, 500ms or seconds (0 = none)")
       ->capture_default_str();
   sub.add_option("--generations", a.generations, "Outer generations (0 = until the budget)")->capture_default_str();
   sub.add_option("--threads", a.threads, "Threads per process (0 = all cores)")->capture_default_str();

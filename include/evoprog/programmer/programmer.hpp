@@ -205,6 +205,9 @@ class Programmer {
   /// ever scored are re-scored on `repeats` fresh seeds, and the best by the
   /// re-scored F_EP wins. Returns it with its fresh score.
   /// `progress(done, total)` is called after each chunk of `chunk` genomes (0 = one batch).
+  /// With a budget (ProgrammerOptions::budget_s), a chunk that would end past it
+  /// (judged by the last chunk's time) is not started: the best of the finalists
+  /// re-scored so far wins (the first chunk always runs).
   std::pair<std::uint64_t, GenomeScore> finalize(int k, int repeats, const std::function<void(int, int)>& progress = {},
                                                  int chunk = 0);
   /// The `k` best distinct genomes ever scored, by their evolution F_EP.
