@@ -201,10 +201,9 @@ Evolved evolve(const EvolveRequest& req, EvolveObserver& observer) {
     // The result, robust against luck: the best genomes of the evolution are
     // re-scored on fresh seeds and the best of them is reported (collective).
     const double t0 = wall_s();
-    const int chunk = std::max(1, (opt.final_candidates + 7) / 8);
-    const auto [best, rescored] = prog.finalize(
-        opt.final_candidates, opt.final_repeats,
-        [&](int done, int total) { observer.phase("rescoring", done, total, wall_s() - t0); }, chunk);
+    const auto [best, rescored] = prog.finalize(opt.final_candidates, opt.final_repeats, [&](int done, int total) {
+      observer.phase("rescoring", done, total, wall_s() - t0);
+    });
     if (req.rescore_onboard) out.onboard_rescored = prog.rescore(opt.onboard, opt.final_repeats);
     // A signal during the re-scoring: the batch is incomplete, the evolution's best is kept.
     out.interrupted = req.cancel != nullptr && evaluator->agree(req.cancel->load());

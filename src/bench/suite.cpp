@@ -198,10 +198,9 @@ Evolved evolve_on(const std::vector<std::shared_ptr<const CostModel>>& missions,
   // the progress line keeps counting through it.
   const double evolved_s = prog.log().empty() ? 0.0 : prog.log().back().elapsed_s;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto [best, rescored] = prog.finalize(
-      o.final_candidates, o.final_repeats,
-      [&](int, int) { tick(evolved_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()); },
-      std::max(1, (o.final_candidates + 7) / 8));
+  const auto [best, rescored] = prog.finalize(o.final_candidates, o.final_repeats, [&](int, int) {
+    tick(evolved_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  });
   Evolved e;
   e.genome = best;
   e.opt = o;

@@ -109,8 +109,8 @@ RunOutcome run_genome(std::uint64_t genome, const std::shared_ptr<const CostMode
   const double c0 = thread_cpu_s();
   const PlannerSpec spec = decode(genome);
   const StopCondition limit = run_limit(opt);
-  Deadline cap;
-  if (opt.time == TimeMode::Model && limit.max_seconds > 0) cap = cap.with_model_cap(kRunCapFactor * limit.max_seconds);
+  const Deadline cap =
+      opt.time == TimeMode::Model ? Deadline{}.with_model_cap(kRunCapFactor * limit.max_seconds) : Deadline{};
   Planner p(spec, mission, job_seed(seed_base, genome, mission_index, repetition), run_clock(opt), std::nullopt, cap);
   p.set_model_rates(opt.model_rates);
   p.run(limit);
@@ -469,12 +469,13 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
                                                            const std::function<void(int, int)>& progress, int chunk) {
   const std::vector<std::uint64_t> top = top_genomes(k);
   std::vector<GenomeScore> fresh;
-  // In chunks for the progress; a genome's fresh score depends only on
-  // (seed, genome), so the chunks give the scores one batch would.
+  // In chunks (8 by default) for the progress and the budget; a genome's fresh
+  // score depends only on (seed, genome), so the chunks give the scores one batch would.
   // The budget covers the re-scoring: the finalists come best first, and once
   // the next chunk would end past the budget (as long as the last one took)
   // the rest are left out; the first chunk always runs.
-  const std::size_t step = chunk > 0 ? static_cast<std::size_t>(chunk) : top.size();
+  const std::size_t step =
+      static_cast<std::size_t>(chunk > 0 ? chunk : std::max(1, (static_cast<int>(top.size()) + 7) / 8));
   double last_chunk_s = 0;
   for (std::size_t at = 0; at < top.size(); at += step) {
     const double now = elapsed_before_ + (wall_now() - t0_);

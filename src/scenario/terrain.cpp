@@ -7,25 +7,11 @@
 namespace evoprog {
 namespace {
 
-// Terrain::height at n points: the same expressions, with the triangle's third
-// corner chosen by index, so that the loop vectorises (gathers under AVX2).
+// Terrain::height at n points, in one loop that vectorises.
 EVOPROG_VECTOR_CLONES void heights_pass(const double* __restrict xs, const double* __restrict ys, int n, double x0,
                                         double y0, double inv_s, int cols, int rows, const double* __restrict h,
                                         double* __restrict out) {
-  const long c = cols;
-  for (int k = 0; k < n; ++k) {
-    const double u = (xs[k] - x0) * inv_s;
-    const double v = (ys[k] - y0) * inv_s;
-    const double ui = u > 0 ? (u < cols - 2 ? u : cols - 2) : 0.0;
-    const double vi = v > 0 ? (v < rows - 2 ? v : rows - 2) : 0.0;
-    const int i = static_cast<int>(ui), j = static_cast<int>(vi);
-    const double fu = u - i, fv = v - j;
-    const long b = static_cast<long>(j) * c + i;
-    const bool lower = fu >= fv;
-    const double a = lower ? fu : fv, d = lower ? fv : fu;
-    const double h00 = h[b], h11 = h[b + c + 1], hc = h[lower ? b + 1 : b + c];
-    out[k] = h00 + a * (hc - h00) + d * (h11 - hc);
-  }
+  for (int k = 0; k < n; ++k) out[k] = Terrain::grid_height(xs[k], ys[k], x0, y0, inv_s, cols, rows, h);
 }
 
 }  // namespace

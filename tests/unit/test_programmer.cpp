@@ -5,6 +5,7 @@
 #include "test_helpers.hpp"
 
 #include <bit>
+#include <functional>
 
 #include "evoprog/core/error.hpp"
 #include "evoprog/evaluation/paper_cost.hpp"
@@ -223,10 +224,12 @@ TEST(Programmer, BadSettingsAreClearErrors) {
 namespace evoprog {
 namespace {
 
-/// Scores without planning (F from a hash of the genome) and records every genome it is given.
+/// Scores without planning (F from a hash of the genome) and records every genome it is given;
+/// `time_of(F)` gives a run's time (1 ms unless said).
 class RecordingEvaluator final : public GenomeEvaluator {
  public:
-  explicit RecordingEvaluator(ProgrammerOptions o) : opt_(o) {}
+  explicit RecordingEvaluator(ProgrammerOptions o, std::function<double(double)> time_of = {})
+      : opt_(o), time_of_(std::move(time_of)) {}
   using GenomeEvaluator::evaluate;
   void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>&, int repeats,
                 std::vector<GenomeScore>& out) override {
@@ -235,7 +238,8 @@ class RecordingEvaluator final : public GenomeEvaluator {
       seen.push_back(g);
       std::vector<RunOutcome> runs;
       const double f = 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
-      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, true, 0.001, 10));
+      const double t = time_of_ ? time_of_(f) : 0.001;
+      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, true, t, 10));
       out.push_back(aggregate_runs(runs, opt_));
     }
   }
@@ -244,6 +248,7 @@ class RecordingEvaluator final : public GenomeEvaluator {
 
  private:
   ProgrammerOptions opt_;
+  std::function<double(double)> time_of_;
 };
 
 TEST(Programmer, FixedFieldsAreHeldInEveryGenome) {
@@ -273,28 +278,6 @@ TEST(Programmer, FixedFieldsAreHeldInEveryGenome) {
   }
 }
 
-/// Scores like RecordingEvaluator, but the better half of the genomes (F below
-/// 1.5) runs 20 times longer: EP's finalists are often its slowest planners.
-class SlowBestEvaluator final : public GenomeEvaluator {
- public:
-  explicit SlowBestEvaluator(ProgrammerOptions o) : opt_(o) {}
-  using GenomeEvaluator::evaluate;
-  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>&, int repeats,
-                std::vector<GenomeScore>& out) override {
-    out.clear();
-    for (const std::uint64_t g : genomes) {
-      std::vector<RunOutcome> runs;
-      const double f = 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
-      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, true, f < 1.5 ? 0.02 : 0.001, 10));
-      out.push_back(aggregate_runs(runs, opt_));
-    }
-  }
-  std::string name() const override { return "slow-best"; }
-
- private:
-  ProgrammerOptions opt_;
-};
-
 TEST(Programmer, FinalizeEstimateCostsTheFinalistsAtTheirOwnRunTime) {
   // The budget keeps finalize()'s time in reserve. An estimate from the mean
   // run time of the whole evolution undercounted it when the finalists were
@@ -304,7 +287,9 @@ TEST(Programmer, FinalizeEstimateCostsTheFinalistsAtTheirOwnRunTime) {
   o.w1 = 1, o.w2 = 0;  // F_EP by fitness alone, so that the finalists are the slow genomes
   o.final_candidates = 3;
   o.final_repeats = 4;
-  SlowBestEvaluator ev(o);
+  // The better half of the genomes (F below 1.5) runs 20 times longer:
+  // EP's finalists are often its slowest planners.
+  RecordingEvaluator ev(o, [](double f) { return f < 1.5 ? 0.02 : 0.001; });
   Programmer p(o, ev);
   p.run();
   const std::vector<std::uint64_t> all = p.top_genomes(1 << 20), top = p.top_genomes(o.final_candidates);

@@ -204,7 +204,7 @@ class Programmer {
   /// The reported planner, robust against luck: the `k` best distinct genomes
   /// ever scored are re-scored on `repeats` fresh seeds, and the best by the
   /// re-scored F_EP wins. Returns it with its fresh score.
-  /// `progress(done, total)` is called after each chunk of `chunk` genomes (0 = one batch).
+  /// `progress(done, total)` is called after each chunk of `chunk` genomes (0 = an eighth of them).
   /// With a budget (ProgrammerOptions::budget_s), a chunk that would end past it
   /// (judged by the last chunk's time) is not started: the best of the finalists
   /// re-scored so far wins (the first chunk always runs).

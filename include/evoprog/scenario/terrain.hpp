@@ -19,23 +19,28 @@ class Terrain {
   Terrain(double x0, double y0, double spacing, int cols, int rows, std::vector<double> heights);
 
   /// Ground height at (x, y): the plane of the grid triangle holding the point.
-  double height(double x, double y) const {
-    const double u = (x - x0_) * inv_s_;
-    const double v = (y - y0_) * inv_s_;
+  double height(double x, double y) const { return grid_height(x, y, x0_, y0_, inv_s_, cols_, rows_, h_.data()); }
+
+  /// The height formula itself, on a bare grid (height() and heights_at()).
+  static double grid_height(double x, double y, double x0, double y0, double inv_s, int cols, int rows,
+                            const double* h) {
+    const double u = (x - x0) * inv_s;
+    const double v = (y - y0) * inv_s;
     // Cell index by truncation, clamped to the grid (u, v < 0 land in cell 0).
     // Clamped as doubles before the conversion, so that a far or NaN point stays defined.
-    const double ui = u > 0 ? (u < cols_ - 2 ? u : cols_ - 2) : 0.0;
-    const double vi = v > 0 ? (v < rows_ - 2 ? v : rows_ - 2) : 0.0;
+    const double ui = u > 0 ? (u < cols - 2 ? u : cols - 2) : 0.0;
+    const double vi = v > 0 ? (v < rows - 2 ? v : rows - 2) : 0.0;
     const int i = static_cast<int>(ui), j = static_cast<int>(vi);
     const double fu = u - i, fv = v - j;
-    const double* r0 = h_.data() + static_cast<long>(j) * cols_ + i;
-    const double* r1 = r0 + cols_;
+    const long c = cols, b = static_cast<long>(j) * c + i;
     // Triangle (0,0),(1,0),(1,1) when fu >= fv, else (0,0),(0,1),(1,1); both
     // are h00 + a·(hc - h00) + b·(h11 - hc) with a = max, b = min and hc the
-    // third corner, which keeps the lookup free of unpredictable branches.
-    const double a = fu >= fv ? fu : fv, b = fu >= fv ? fv : fu;
-    const double hc = *(fu >= fv ? r0 + 1 : r1);
-    return r0[0] + a * (hc - r0[0]) + b * (r1[1] - hc);
+    // third corner, chosen by index, which keeps the lookup free of
+    // unpredictable branches and lets heights_at() vectorise (gathers).
+    const bool lower = fu >= fv;
+    const double a = lower ? fu : fv, d = lower ? fv : fu;
+    const double h00 = h[b], h11 = h[b + c + 1], hc = h[lower ? b + 1 : b + c];
+    return h00 + a * (hc - h00) + d * (h11 - hc);
   }
 
   /// height(xs[k], ys[k]) into out[k] for k < n, bit for bit, in one
