@@ -5,3 +5,8 @@ target_link_libraries(evoprog_bench PRIVATE evoprog benchmark::benchmark)
 # bench_wall_model.cpp reads the paper's maps from data/paper.
 target_compile_definitions(evoprog_bench PRIVATE EVOPROG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(evoprog_bench PRIVATE fmt::fmt)
+
+# The rows that the rates of model time are fitted to (docs/speed.md).
+add_executable(evoprog_model_rows ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_rows.cpp)
+target_link_libraries(evoprog_model_rows PRIVATE evoprog fmt::fmt)
+target_compile_definitions(evoprog_model_rows PRIVATE EVOPROG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

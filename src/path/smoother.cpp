@@ -483,6 +483,22 @@ std::unique_ptr<Smoother> make_smoother(SmootherKind kind, int num_points, int m
                     " (valid: 0 bezier, 1 bspline, 2 rts, 3 tangent-circle, 4 polyline)");
 }
 
+double reference_smooth_s(SmootherKind kind, int num_points, int m) {
+  const double n = num_points, w = m;
+  switch (kind) {
+    case SmootherKind::Bezier:
+    case SmootherKind::Rts:
+      return 0.52e-9 * n * w;
+    case SmootherKind::BSpline:
+      return 3.8e-9 * w;
+    case SmootherKind::TangentCircle:
+      return 20e-9 * w;
+    case SmootherKind::Polyline:
+      return 0;
+  }
+  return 0;
+}
+
 std::string_view to_string(SmootherKind k) {
   switch (k) {
     case SmootherKind::Bezier:

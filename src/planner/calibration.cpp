@@ -47,13 +47,14 @@ Calibration calibrate() {
     blocks.push_back(since(t0) / kBlock);
   }
   c.evaluation_s = median(blocks);
-  c.rates.seconds_per_waypoint = c.evaluation_s / c.waypoints;
+  c.reference_evaluation_s = pb.reference_evaluation_s();
+  c.rates.evaluation_scale = c.evaluation_s / c.reference_evaluation_s;
 
-  // Operator work: two planners' wall time beyond their evaluations, per gene handled.
+  // Operator work: two planners' wall time beyond their evaluations, over its reference time.
   PlannerSpec big = ga;
   big.individuals = 5;  // 200 individuals
   const EndingOverride ending{EndKind::Generations, 30, 0};
-  double per_gene = 0;
+  double scale = 0;
   for (const PlannerSpec& spec : {ga, big}) {
     std::vector<double> extra;
     for (int r = 0; r < 3; ++r) {
@@ -63,15 +64,15 @@ Calibration calibrate() {
       const double wall = since(t0);
       c.planner_s += wall;
       c.planner_evaluations += p.evaluations();
-      c.planner_gene_work += p.gene_work();
-      extra.push_back((wall - static_cast<double>(p.evaluations()) * c.evaluation_s) /
-                      static_cast<double>(std::max(1L, p.gene_work())));
+      const double reference = p.model_work().reference_s();
+      c.planner_operator_s += reference;
+      extra.push_back((wall - static_cast<double>(p.evaluations()) * c.evaluation_s) / std::max(reference, 1e-12));
     }
-    per_gene = std::max(per_gene, median(extra));  // the dearer of the two planners
+    scale = std::max(scale, median(extra));  // the dearer of the two planners
   }
-  // The operators cost at least a tenth of the reference rate (timer noise can
+  // The operators cost at least a tenth of the reference (timer noise can
   // make the remainder negative on a fast machine).
-  c.rates.seconds_per_gene = std::max(per_gene, 0.1 * kModelSecondsPerGene);
+  c.rates.operator_scale = std::max(scale, 0.1);
   return c;
 }
 

@@ -80,6 +80,7 @@ Planner::Planner(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost,
         continue;
       }
       heuristic_individual(*problem_, rng_, ind.genes);
+      work_.heuristic_genes += problem_->layout().genes();
       evaluate(ind);
     }
     update_best(pop);
@@ -93,8 +94,8 @@ double Planner::elapsed_s() const {
 }
 
 double Planner::model_time_s() const {
-  return static_cast<double>(state_.evaluations) * problem_->layout().m * rates_.seconds_per_waypoint +
-         static_cast<double>(gene_work_) * rates_.seconds_per_gene;
+  return static_cast<double>(state_.evaluations) * problem_->reference_evaluation_s() * rates_.evaluation_scale +
+         work_.reference_s() * rates_.operator_scale;
 }
 
 double Planner::clock_s() const { return clock_ == ClockKind::Model ? model_time_s() : elapsed_s(); }
@@ -262,6 +263,7 @@ void Planner::evolve(Population& pop, int index) {
   if (cut(false)) return;
   if (spec_.forbid_clones) detail::forbid_clones(pop, *problem_, rng_, eval);
   if (sl.injection > 0 && !cut(false)) {
+    work_.heuristic_genes += static_cast<double>(std::min(sl.injection, size - 1)) * problem_->layout().genes();
     sorter_->rank(pop, st, sl.post);
     detail::inject(pop, sl.post, sl.injection, *problem_, rng_, eval);
   }
@@ -321,6 +323,7 @@ void Planner::ending_cases() {
       if (spec_.restart) {
         // Case3 = 1: restart from heuristic individuals, keeping the best as one elite.
         detail::reinitialise(pop, b, *problem_, rng_, eval);
+        work_.heuristic_genes += static_cast<double>(pop.size() - 1) * L.genes();
         sl.premature[j].reset();
         ++pop_status_[j].restarts;
         update_best(pop);
@@ -352,6 +355,7 @@ void Planner::ending_cases() {
           break;
         case SimilarAction::Reset:
           detail::reinitialise(pops_[p], -1, *problem_, rng_, eval);
+          work_.heuristic_genes += static_cast<double>(pops_[p].size()) * L.genes();
           sl.premature[p].reset();
           ++pop_status_[p].similar_actions;
           break;
@@ -362,6 +366,7 @@ void Planner::ending_cases() {
         case SimilarAction::Adjust:
           sorter_->rank(pops_[p], state_, sl.post);
           detail::adjust_population(pops_[p], sl.post, *problem_, rng_, eval);
+          work_.heuristic_genes += static_cast<double>(pops_[p].size() / 2) * L.genes();
           ++pop_status_[p].similar_actions;
           break;
       }
@@ -384,12 +389,14 @@ void Planner::step() {
       status_ = PlanStatus::Deadline;
       return;
     }
-    // Model time: every operator handles each gene about once, except the
-    // pairwise ones (antibody, forbid clones) that compare every pair.
-    const long size = static_cast<long>(pops_[j].size()), genes = problem_->layout().genes();
-    gene_work_ += size * genes;
-    if (slots_->antibody) gene_work_ += size * size * genes;
-    if (spec_.forbid_clones) gene_work_ += size * size * genes / 2;
+    // Model time: the operators' work per individual, and the pairwise
+    // operators: the antibody's distances between every pair (and to the
+    // dominant genotype), forbid clones' comparisons of every pair (which
+    // stop at the first differing gene).
+    const double size = static_cast<double>(pops_[j].size()), genes = problem_->layout().genes();
+    work_.individuals += size;
+    if (slots_->antibody) work_.pair_genes += (size * (size - 1) / 2 + size) * genes;
+    if (spec_.forbid_clones) work_.clone_pairs += size * (size - 1) / 2;
   }
   ++state_.generation;
   between_populations();

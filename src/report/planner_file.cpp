@@ -44,8 +44,7 @@ json options_to_json(const ProgrammerOptions& o) {
             {"planner_max_evaluations", o.planner_limit.max_evaluations},
             {"planner_max_seconds", o.planner_limit.max_seconds},
             {"model_rates",
-             {{"seconds_per_waypoint", o.model_rates.seconds_per_waypoint},
-              {"seconds_per_gene", o.model_rates.seconds_per_gene}}}};
+             {{"evaluation_scale", o.model_rates.evaluation_scale}, {"operator_scale", o.model_rates.operator_scale}}}};
   // Written only when fields were held (`--fix`), so earlier files read the same.
   if (!o.fixed.empty()) j["fixed_fields"] = {genome_to_hex(o.fixed.mask), genome_to_hex(o.fixed.bits)};
   return j;
@@ -168,13 +167,20 @@ ProgrammerOptions read_options(const Reader& r) {
     o.fixed.bits = parse_genome(f[1].get<std::string>()) & o.fixed.mask;
   }
   // Files written before the calibration have none: the reference rates.
+  // Files written before the model counted smoothers and threats (December
+  // 2026) give seconds per waypoint and per gene, against the references of
+  // that model (20 ns and 2 ns): read as the same scales.
   if (r.has("model_rates")) {
     const Reader m = r.object("model_rates");
-    o.model_rates.seconds_per_waypoint = m.number("seconds_per_waypoint");
-    o.model_rates.seconds_per_gene = m.number("seconds_per_gene");
-    if (!(o.model_rates.seconds_per_waypoint > 0) || !(o.model_rates.seconds_per_gene >= 0))
-      m.fail("seconds_per_waypoint", fmt::format("rates {} and {} s: the first must be positive",
-                                                 o.model_rates.seconds_per_waypoint, o.model_rates.seconds_per_gene));
+    const bool legacy = !m.has("evaluation_scale") && m.has("seconds_per_waypoint");
+    const char* first = legacy ? "seconds_per_waypoint" : "evaluation_scale";
+    const char* second = legacy ? "seconds_per_gene" : "operator_scale";
+    const double a = m.number(first), b = m.number(second);
+    if (!(a > 0) || !(b >= 0))
+      m.fail(first,
+             fmt::format("{} {} and {} {}: the first must be positive, the second not negative", first, a, second, b));
+    o.model_rates.evaluation_scale = legacy ? a / 20e-9 : a;
+    o.model_rates.operator_scale = legacy ? b / 2e-9 : b;
   }
   return o;
 }

@@ -22,7 +22,7 @@ PlannerFile calibrated_file() {
   PlannerFile p;
   p.genome = 0x0620850534000000ULL;
   p.onboard = p.genome;
-  p.options.model_rates = {3.5e-8, 7.25e-9};
+  p.options.model_rates = {1.75, 3.625};
   p.version = "test";
   p.missions = 1;
   p.generations = 1;
@@ -34,11 +34,12 @@ TEST(Calibration, MeasuresPositiveRates) {
   const Calibration c = calibrate();
   EXPECT_GT(c.waypoints, 0);
   EXPECT_GT(c.evaluation_s, 0);
-  EXPECT_GT(c.rates.seconds_per_waypoint, 0);
-  EXPECT_GT(c.rates.seconds_per_gene, 0);
-  EXPECT_DOUBLE_EQ(c.rates.seconds_per_waypoint * c.waypoints, c.evaluation_s);
+  EXPECT_GT(c.reference_evaluation_s, 0);
+  EXPECT_GT(c.rates.evaluation_scale, 0);
+  EXPECT_GE(c.rates.operator_scale, 0.1);
+  EXPECT_DOUBLE_EQ(c.rates.evaluation_scale * c.reference_evaluation_s, c.evaluation_s);
   EXPECT_GT(c.planner_evaluations, 0);
-  EXPECT_GT(c.planner_gene_work, 0);
+  EXPECT_GT(c.planner_operator_s, 0);
 }
 
 TEST(Calibration, RecordedInThePlannerFileAndReadBack) {
@@ -53,8 +54,16 @@ TEST(Calibration, RecordedInThePlannerFileAndReadBack) {
   old["options"].erase("model_rates");
   EXPECT_EQ(planner_file_from_json(old, "old.json").options.model_rates, ModelRates{});
 
+  // A file of the earlier model gives seconds per waypoint and per gene
+  // against its references of 20 ns and 2 ns: the same scales.
+  nlohmann::json legacy = j;
+  legacy["options"]["model_rates"] = {{"seconds_per_waypoint", 3.5e-8}, {"seconds_per_gene", 7.25e-9}};
+  const ModelRates lr = planner_file_from_json(legacy, "legacy.json").options.model_rates;
+  EXPECT_DOUBLE_EQ(lr.evaluation_scale, 1.75);
+  EXPECT_DOUBLE_EQ(lr.operator_scale, 3.625);
+
   nlohmann::json bad = j;
-  bad["options"]["model_rates"]["seconds_per_waypoint"] = -1;
+  bad["options"]["model_rates"]["evaluation_scale"] = -1;
   EXPECT_THROW(planner_file_from_json(bad, "bad.json"), InputError);
 }
 
@@ -74,7 +83,7 @@ TEST(Calibration, ModelTimeFollowsTheRates) {
   const PlannerSpec spec = find_planner("ga").spec;
   const EndingOverride ending{EndKind::Generations, 5, 0};
   Planner a(spec, cost, 4, ClockKind::Model, ending), b(spec, cost, 4, ClockKind::Model, ending);
-  b.set_model_rates({2 * kModelSecondsPerWaypoint, 2 * kModelSecondsPerGene});
+  b.set_model_rates({2, 2});
   a.run();
   b.run();
   EXPECT_EQ(a.best().genes, b.best().genes);

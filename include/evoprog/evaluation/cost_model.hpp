@@ -36,6 +36,11 @@ class CostModel {
   virtual std::optional<int> fixed_control_points() const { return std::nullopt; }
   /// The model's search box, overriding make_layout's y and z ranges; nullopt = the default box.
   virtual std::optional<SearchBox> search_box() const { return std::nullopt; }
+  /// Reference time of one evaluate() of m waypoints: the model time an
+  /// evaluation adds (docs/programmer.md "Time"), what the model's own
+  /// work costs on the reference machine; the smoother's is added by Problem.
+  /// A model that does not say counts as the paper's on a map without threats.
+  virtual double reference_evaluation_s(int m) const { return 13.4e-9 * m; }
 };
 
 /// The cost model a mission's scenario asks for (the paper's model, section

@@ -29,6 +29,9 @@ class SpsoCost final : public CostModel {
   std::optional<SmootherKind> required_smoother() const override { return SmootherKind::Polyline; }
   std::optional<int> fixed_control_points() const override { return settings_.waypoints; }
   std::optional<SearchBox> search_box() const override { return box_; }
+  /// 86.5 ns per waypoint (scenario 1, 12 waypoints and 10 control points:
+  /// 1.06 µs per evaluation with the decoding; docs/speed.md).
+  double reference_evaluation_s(int m) const override { return 86.5e-9 * m; }
   /// The terms of a path of waypoints (world = pixel coordinates, absolute z).
   SpsoTerms terms(const Path3& waypoints) const;
   /// H(x, y): the elevation of the pixel at the rounded (x, y), clamped to the grid.

@@ -40,6 +40,13 @@ std::unique_ptr<Smoother> make_smoother(SmootherKind kind, int num_points, int m
 /// are immutable, and Bezier and RTS cost O(m·N²) to build. Thread-safe.
 std::shared_ptr<const Smoother> shared_smoother(SmootherKind kind, int num_points, int m);
 
+/// Reference time of one smooth() of N = `num_points` points into m
+/// waypoints (model time, docs/programmer.md "Time"): Bezier and RTS
+/// apply a dense m × N matrix (0.52 ns per entry), the cubic B-spline four
+/// basis terms per waypoint (3.8 ns), the tangent-circle curve its arcs (20 ns
+/// per waypoint), the polyline nothing. Measured by BM_Smooth.
+double reference_smooth_s(SmootherKind kind, int num_points, int m);
+
 /// "bezier", "bspline", "rts", "tangent-circle", "polyline".
 std::string_view to_string(SmootherKind k);
 

@@ -33,17 +33,39 @@ struct EndingOverride {
 /// same on every machine and under any load (docs/programmer.md).
 enum class ClockKind { Wall, Model };
 
-/// Model time: seconds per waypoint of one evaluation (a 70-waypoint
-/// evaluation is about 1.4 µs, as measured by BM_Evaluate) and per gene handled
-/// by the operators in one generation.
-inline constexpr double kModelSecondsPerWaypoint = 20e-9;
-inline constexpr double kModelSecondsPerGene = 2e-9;
+/// Model time (docs/programmer.md "Time"): what a run's work costs on the
+/// reference machine. An evaluation costs its Problem's reference_evaluation_s
+/// (decoding, smoother, cost model); the rest of the work is counted in
+/// ModelWork and costs, per unit (fitted to the wall time of random genomes on
+/// Cases 1-4 and the paper's maps, docs/speed.md): an individual in a
+/// generation (operators, sort, replacement), a gene drawn by
+/// heuristic_individual, a gene of an antibody distance between two
+/// individuals, a forbid-clones comparison of two individuals.
+inline constexpr double kModelSecondsPerIndividual = 1.6e-6;
+inline constexpr double kModelSecondsPerHeuristicGene = 34e-9;
+inline constexpr double kModelSecondsPerPairGene = 1.4e-9;
+inline constexpr double kModelSecondsPerClonePair = 16e-9;
 
-/// The two rates of model time: the reference constants above, or a
-/// calibration measured on one machine (calibrate(), planner/calibration.hpp).
+/// The work of a run that model time counts beyond its evaluations.
+struct ModelWork {
+  double individuals = 0;      ///< population size, per population and generation
+  double heuristic_genes = 0;  ///< genes of heuristic individuals (initial population, restarts, injection)
+  double pair_genes = 0;       ///< antibody: genes of the pairwise distances
+  double clone_pairs = 0;      ///< forbid clones: pairs compared
+  /// Reference seconds of this work.
+  double reference_s() const {
+    return individuals * kModelSecondsPerIndividual + heuristic_genes * kModelSecondsPerHeuristicGene +
+           pair_genes * kModelSecondsPerPairGene + clone_pairs * kModelSecondsPerClonePair;
+  }
+};
+
+/// How this machine's speed relates to the reference machine's: model time =
+/// evaluations × reference_evaluation_s × evaluation_scale + ModelWork's
+/// reference_s × operator_scale. 1 and 1 is the reference; calibrate()
+/// (planner/calibration.hpp) measures both on a machine.
 struct ModelRates {
-  double seconds_per_waypoint = kModelSecondsPerWaypoint;
-  double seconds_per_gene = kModelSecondsPerGene;
+  double evaluation_scale = 1;
+  double operator_scale = 1;
   friend bool operator==(const ModelRates&, const ModelRates&) = default;
 };
 
@@ -107,8 +129,8 @@ class Planner {
   double clock_s() const;
   /// Model time of the work done so far (evaluations and operator work).
   double model_time_s() const;
-  /// Genes handled by the operators so far (the operator work of model time).
-  long gene_work() const { return gene_work_; }
+  /// The operator work counted so far (model time beyond the evaluations).
+  const ModelWork& model_work() const { return work_; }
   /// The rates of model time (the reference constants unless set); set before run().
   void set_model_rates(const ModelRates& rates) { rates_ = rates; }
   const ModelRates& model_rates() const { return rates_; }
@@ -150,7 +172,7 @@ class Planner {
   ClockKind clock_ = ClockKind::Wall;
   Deadline deadline_;
   ModelRates rates_;
-  long gene_work_ = 0;  // genes handled by the operators, for model time
+  ModelWork work_;  // the operators' work, for model time
   // Scratch reused every generation.
   Ranking ranking_;
   std::vector<double> scores_;

@@ -40,6 +40,10 @@ class Problem {
   const CostModel& cost() const { return *cost_; }
   const Layout& layout() const { return layout_; }
   const Smoother& smoother() const { return *smoother_; }
+  /// Reference time of one evaluate(): decoding (2 ns per control point), the
+  /// smoother's reference_smooth_s and the cost model's reference_evaluation_s.
+  /// The model time of one evaluation (docs/programmer.md "Time").
+  double reference_evaluation_s() const { return reference_evaluation_s_; }
 
   /// Scratch space for one thread.
   struct Workspace {
@@ -57,6 +61,7 @@ class Problem {
   std::shared_ptr<const CostModel> cost_;
   Layout layout_;
   std::shared_ptr<const Smoother> smoother_;
+  double reference_evaluation_s_ = 0;
 };
 
 }  // namespace evoprog

@@ -1,0 +1,57 @@
+// The data behind the rates of model time (docs/speed.md "Wall time against
+// model time"): random genomes (the same draws as BM_WallVsModel) on Cases 1-4
+// and three of the paper's maps, each run under the model clock to 10 ms of
+// model time, 3 seeds after one untimed run; one CSV row per run with its wall
+// time and every count model time is made of. scripts/fit-model-time.py fits
+// the operator rates to them.
+//   build/bin/evoprog_model_rows [GENOMES=160] > rows.csv
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "evoprog/core/memory.hpp"
+#include "evoprog/core/rng.hpp"
+#include "evoprog/evaluation/cost_model.hpp"
+#include "evoprog/planner/engine.hpp"
+#include "evoprog/planner/genome.hpp"
+#include "evoprog/scenario/generator.hpp"
+#include "evoprog/scenario/io.hpp"
+
+int main(int argc, char** argv) {
+  using namespace evoprog;
+  keep_freed_memory();  // as the CLI does
+  const int genomes = argc > 1 ? std::max(1, std::atoi(argv[1])) : 160;
+  std::vector<std::shared_ptr<const CostModel>> maps;
+  const auto add = [&maps](Scenario s) {
+    maps.push_back(make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(std::move(s)))));
+  };
+  for (const char* c : {"case1", "case2", "case3", "case4"}) add(generate_preset(c, 1));
+  for (const char* m : {"terrain-1", "density-dense", "random-1"})
+    add(load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, m)));
+  fmt::print(
+      "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
+      "pair_genes,clone_pairs,generations\n");
+  for (int g = 0; g < genomes; ++g) {
+    // The draw of wall_model_sweep (src/bench/latency.cpp).
+    Rng rng(derive_seed(1, {0x57414C4CULL, static_cast<std::uint64_t>(g)}));
+    const std::uint64_t genome = rng.next();
+    const PlannerSpec spec = decode(genome);
+    for (const auto& cost : maps)
+      for (std::uint64_t seed = 0; seed <= 3; ++seed) {
+        const auto t0 = std::chrono::steady_clock::now();
+        Planner p(spec, cost, 1000 + seed, ClockKind::Model, EndingOverride{EndKind::Time, 0, 0.01});
+        p.run();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (seed == 0) continue;  // the untimed first run
+        const ModelWork& w = p.model_work();
+        fmt::print("{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{},{},{}\n", genome_to_hex(genome),
+                   cost->mission().scenario().name, seed, wall, p.model_time_s(), p.evaluations(),
+                   p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.pair_genes, w.clone_pairs,
+                   p.generation());
+      }
+    std::fflush(stdout);
+  }
+}
