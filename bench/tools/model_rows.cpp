@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "evoprog/bench/latency.hpp"
 #include "evoprog/core/memory.hpp"
-#include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
@@ -35,9 +35,7 @@ int main(int argc, char** argv) {
       "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
       "pair_genes,clone_pairs,generations\n");
   for (int g = 0; g < genomes; ++g) {
-    // The draw of wall_model_sweep (src/bench/latency.cpp).
-    Rng rng(derive_seed(1, {0x57414C4CULL, static_cast<std::uint64_t>(g)}));
-    const std::uint64_t genome = rng.next();
+    const std::uint64_t genome = wall_model_genome(1, g);
     const PlannerSpec spec = decode(genome);
     for (const auto& cost : maps)
       for (std::uint64_t seed = 0; seed <= 3; ++seed) {

@@ -61,6 +61,11 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
   return r;
 }
 
+std::uint64_t wall_model_genome(std::uint64_t seed, int index) {
+  Rng rng(derive_seed(seed, {0x57414C4CULL, static_cast<std::uint64_t>(index)}));
+  return rng.next();
+}
+
 std::vector<WallModelRow> wall_model_sweep(
     const std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>>& costs,
     const WallModelOptions& options) {
@@ -69,8 +74,7 @@ std::vector<WallModelRow> wall_model_sweep(
   budget.clock = ClockKind::Model;
   budget.ending = EndingOverride{EndKind::Time, 0, options.model_seconds};
   for (int g = 0; g < options.genomes; ++g) {
-    Rng rng(derive_seed(options.seed, {0x57414C4CULL, static_cast<std::uint64_t>(g)}));
-    const std::uint64_t genome = rng.next();
+    const std::uint64_t genome = wall_model_genome(options.seed, g);
     ResolvedPlanner planner = resolve_planner({.genome = genome});
     for (const auto& [name, cost] : costs) {
       LatencyOptions lo;

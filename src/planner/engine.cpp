@@ -80,7 +80,7 @@ Planner::Planner(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost,
         continue;
       }
       heuristic_individual(*problem_, rng_, ind.genes);
-      work_.heuristic_genes += problem_->layout().genes();
+      count_heuristic(1);
       evaluate(ind);
     }
     update_best(pop);
@@ -263,7 +263,7 @@ void Planner::evolve(Population& pop, int index) {
   if (cut(false)) return;
   if (spec_.forbid_clones) detail::forbid_clones(pop, *problem_, rng_, eval);
   if (sl.injection > 0 && !cut(false)) {
-    work_.heuristic_genes += static_cast<double>(std::min(sl.injection, size - 1)) * problem_->layout().genes();
+    count_heuristic(std::min(sl.injection, size - 1));
     sorter_->rank(pop, st, sl.post);
     detail::inject(pop, sl.post, sl.injection, *problem_, rng_, eval);
   }
@@ -323,7 +323,7 @@ void Planner::ending_cases() {
       if (spec_.restart) {
         // Case3 = 1: restart from heuristic individuals, keeping the best as one elite.
         detail::reinitialise(pop, b, *problem_, rng_, eval);
-        work_.heuristic_genes += static_cast<double>(pop.size() - 1) * L.genes();
+        count_heuristic(static_cast<double>(pop.size() - 1));
         sl.premature[j].reset();
         ++pop_status_[j].restarts;
         update_best(pop);
@@ -355,7 +355,7 @@ void Planner::ending_cases() {
           break;
         case SimilarAction::Reset:
           detail::reinitialise(pops_[p], -1, *problem_, rng_, eval);
-          work_.heuristic_genes += static_cast<double>(pops_[p].size()) * L.genes();
+          count_heuristic(static_cast<double>(pops_[p].size()));
           sl.premature[p].reset();
           ++pop_status_[p].similar_actions;
           break;
@@ -366,7 +366,7 @@ void Planner::ending_cases() {
         case SimilarAction::Adjust:
           sorter_->rank(pops_[p], state_, sl.post);
           detail::adjust_population(pops_[p], sl.post, *problem_, rng_, eval);
-          work_.heuristic_genes += static_cast<double>(pops_[p].size() / 2) * L.genes();
+          count_heuristic(static_cast<double>(pops_[p].size() / 2));
           ++pop_status_[p].similar_actions;
           break;
       }

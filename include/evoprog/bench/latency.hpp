@@ -62,7 +62,11 @@ struct WallModelOptions {
   double model_seconds = 0.01;
 };
 
-/// Random genomes (derive_seed of options.seed) on every mission of `costs`
+/// The sweep's genome number `index` drawn from `seed` (also the rows that
+/// the model's rates are fitted to, bench/tools/model_rows.cpp).
+std::uint64_t wall_model_genome(std::uint64_t seed, int index);
+
+/// Random genomes (wall_model_genome of options.seed) on every mission of `costs`
 /// (name, cost model): one row per genome and mission.
 std::vector<WallModelRow> wall_model_sweep(
     const std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>>& costs,

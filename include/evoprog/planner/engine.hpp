@@ -145,6 +145,8 @@ class Planner {
  private:
   struct Slots;  // the state of the "other operators" (engine.cpp)
   void evaluate(Individual& ind);
+  /// Counts `individuals` heuristic individuals drawn (model time, ModelWork).
+  void count_heuristic(double individuals) { work_.heuristic_genes += individuals * problem_->layout().genes(); }
   void evolve(Population& pop, int index);
   void between_populations();
   void ending_cases();
