@@ -426,7 +426,9 @@ void Planner::check_end(const StopCondition& extra) {
     status_ = PlanStatus::Generations;
   else if (extra.max_evaluations > 0 && state_.evaluations >= extra.max_evaluations)
     status_ = PlanStatus::Evaluations;
-  else if (extra.max_seconds > 0 && el >= extra.max_seconds)
+  else if (extra.max_seconds > 0 && el + last_generation_s_ >= extra.max_seconds)
+    // Not a generation that would end past the bound, judged by the last
+    // one: the bound holds (a run limit of 20 ms used to end at 21-23 ms).
     status_ = PlanStatus::Time;
 }
 
@@ -451,7 +453,9 @@ void Planner::run(const StopCondition& extra, const Observer& observer, const st
   check_end(extra);
   check_rule();
   while (!done()) {
+    const double g0 = clock_s();
     step();
+    last_generation_s_ = clock_s() - g0;
     if (!done()) check_end(extra);
     check_rule();
     if (!done() && cancel && cancel()) status_ = PlanStatus::Cancelled;

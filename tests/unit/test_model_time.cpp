@@ -3,6 +3,8 @@
 // work is counted in ModelWork; model time is exactly the sum of the two.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/registry/planners.hpp"
@@ -40,6 +42,26 @@ TEST(ModelTime, ThreatsCostTime) {
   const auto with = cost_of(default_scenario()), without = cost_of(open);
   EXPECT_GT(with->reference_evaluation_s(70), without->reference_evaluation_s(70));
   EXPECT_DOUBLE_EQ(without->reference_evaluation_s(70), 70 * 13.4e-9);
+}
+
+TEST(ModelTime, ARunLimitHoldsOnTheRunsClock) {
+  // StopCondition::max_seconds: a generation that the last one's length says
+  // would end past the bound is not started. The GA's generations cost about
+  // 0.5 ms of model time; a bound checked only after each generation ended up
+  // to one generation past it.
+  const auto cost = cost_of(default_scenario());
+  const PlannerSpec ga = find_planner("ga").spec;
+  const double limit = 0.004;
+  double latest = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Planner p(ga, cost, seed, ClockKind::Model, EndingOverride{EndKind::Generations, 100000, 0});
+    p.run({.max_seconds = limit});
+    EXPECT_EQ(p.status(), PlanStatus::Time) << seed;
+    EXPECT_LE(p.model_time_s(), limit) << seed;
+    latest = std::max(latest, p.model_time_s());
+  }
+  // Not stopped early either: the latest run ends within 0.5 ms of the bound.
+  EXPECT_GT(latest, limit - 0.0005);
 }
 
 TEST(ModelTime, IsTheEvaluationsAndTheCountedWork) {

@@ -15,6 +15,8 @@ namespace evoprog {
 struct StopCondition {
   int max_generations = 0;
   long max_evaluations = 0;
+  /// A bound on the run's clock that holds: a generation is not started when
+  /// the last one's length says it would end past the bound (docs/speed.md).
   double max_seconds = 0;
 };
 
