@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,8 +47,11 @@ struct EvolveArgs {
   std::string preset_seeds;
   int missions = 1;
   std::string budget = "0", expected_time = "10ms";
-  int generations = 30, threads = 0, cluster = 20, repeats = 2;
+  bool budget_given = false;       ///< --budget was on the command line
+  std::optional<int> generations;  ///< default: 30, or until the budget when --budget is given
+  int threads = 0, cluster = 20, repeats = 2;
   int final_repeats = ProgrammerOptions{}.final_repeats, final_candidates = ProgrammerOptions{}.final_candidates;
+  int final_race = ProgrammerOptions{}.final_race, final_race_repeats = ProgrammerOptions{}.final_race_repeats;
   int resample_top = ProgrammerOptions{}.resample_top, resample_rounds = ProgrammerOptions{}.resample_rounds;
   std::uint64_t seed = 1;
   double w1 = 0.9, w2 = 0.1;

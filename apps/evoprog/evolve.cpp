@@ -73,7 +73,11 @@ namespace {
 ProgrammerOptions build_options(const EvolveArgs& a) {
   ProgrammerOptions o;
   if (a.cluster < 2) throw ConfigError(fmt::format("--cluster {}: the cluster needs at least 2 genomes", a.cluster));
-  if (a.generations < 0) throw ConfigError(fmt::format("--generations {}: must be 0 or more", a.generations));
+  if (a.generations && *a.generations < 0)
+    throw ConfigError(fmt::format("--generations {}: must be 0 or more", *a.generations));
+  if (a.final_race < 0) throw ConfigError(fmt::format("--final-race {}: must be 0 or more", a.final_race));
+  if (a.final_race_repeats < 1)
+    throw ConfigError(fmt::format("--final-race-repeats {}: at least one run per racer", a.final_race_repeats));
   if (a.repeats < 1) throw ConfigError(fmt::format("--repeats {}: at least one run per genome", a.repeats));
   if (a.final_repeats < 1)
     throw ConfigError(fmt::format("--final-repeats {}: at least one run to re-score the best", a.final_repeats));
@@ -92,8 +96,10 @@ ProgrammerOptions build_options(const EvolveArgs& a) {
         fmt::format("--w1 {:g} --w2 {:g}: the weights must be non-negative and sum to 1 (they sum to {:g})", a.w1, a.w2,
                     a.w1 + a.w2));
   o.cluster = a.cluster;
-  o.generations = a.generations;
   o.budget_s = parse_duration(a.budget, "--budget");
+  // A budget given alone is the run's length: the generations go on until it
+  // (docs/programmer.md, "Terminate and output").
+  o.generations = a.generations ? *a.generations : (a.budget_given && o.budget_s > 0 ? 0 : 30);
   o.expected_time_s = parse_duration(a.expected_time, "--expected-time");
   if (!(o.expected_time_s > 0))
     throw ConfigError(fmt::format("--expected-time {}: E_t must be positive", a.expected_time));
@@ -104,6 +110,8 @@ ProgrammerOptions build_options(const EvolveArgs& a) {
   o.repeats = a.repeats;
   o.final_repeats = a.final_repeats;
   o.final_candidates = a.final_candidates;
+  o.final_race = a.final_race;
+  o.final_race_repeats = a.final_race_repeats;
   o.resample_top = a.resample_top;
   o.resample_rounds = a.resample_rounds;
   o.time = parse_time_mode(a.time, "--time");
@@ -241,9 +249,11 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
   sub.add_option("--budget", a.budget,
                  "Wall-time limit of the whole run: the generations and the re-scoring of the finalists (kept in "
                  "reserve, estimated from each finalist's time per run; the re-scoring stops at the budget); 60s, "
-                 "5m, 500ms or seconds (0 = none)")
-      ->capture_default_str();
-  sub.add_option("--generations", a.generations, "Outer generations (0 = until the budget)")->capture_default_str();
+                 "5m, 500ms or seconds (0 = none); given without --generations, the generations go on until it")
+      ->capture_default_str()
+      ->each([&a](const std::string&) { a.budget_given = true; });
+  sub.add_option("--generations", a.generations,
+                 "Outer generations (0 = until the budget); default 30, or until the budget when --budget is given");
   sub.add_option("--threads", a.threads, "Threads per process (0 = all cores)")->capture_default_str();
   sub.add_option("--seed", a.seed, "Master seed of the evolution")->capture_default_str();
   sub.add_option("--cluster", a.cluster, "Genomes in the software cluster")->capture_default_str();
@@ -252,6 +262,12 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
       ->capture_default_str();
   sub.add_option("--final-candidates", a.final_candidates,
                  "How many of the best genomes are re-scored on fresh seeds; the best of them is reported")
+      ->capture_default_str();
+  sub.add_option("--final-race", a.final_race,
+                 "The best re-scored genomes that race on --final-race-repeats more fresh seeds; the best over all "
+                 "its fresh runs is reported (0 or 1 = no race)")
+      ->capture_default_str();
+  sub.add_option("--final-race-repeats", a.final_race_repeats, "Fresh seeds per mission of each racer")
       ->capture_default_str();
   sub.add_option("--resample-top", a.resample_top,
                  "Each generation, this many of the best genomes get more runs (0 = never)")

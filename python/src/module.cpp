@@ -453,14 +453,16 @@ std::pair<std::uint64_t, std::string> onboard_arg(const py::handle& h) {
 /// evoprog.evolve: the Evolutionary Programmer on the given scenarios (the
 /// scenarios' own start and goal, plus `missions - 1` random ones each, seeded
 /// as `evoprog evolve --missions`), with the thread evaluator.
-Evolved evolve_py(const py::handle& scenarios, double budget_s, int generations, std::uint64_t seed, int threads,
-                  int cluster, int repeats, double expected_time_s, const py::handle& onboard, const std::string& time,
-                  int missions, int final_repeats, int final_candidates, int resample_top, double w1, double w2,
-                  const py::object& progress) {
+Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<int> generations_arg, std::uint64_t seed,
+                  int threads, int cluster, int repeats, double expected_time_s, const py::handle& onboard,
+                  const std::string& time, int missions, int final_repeats, int final_candidates, int final_race,
+                  int final_race_repeats, int resample_top, double w1, double w2, const py::object& progress) {
   const auto bad = [](const std::string& field, const std::string& value, const std::string& why) {
     return ConfigError(field + ": " + value + " " + why);
   };
   if (cluster < 2) throw bad("cluster", std::to_string(cluster), "the cluster needs at least 2 genomes");
+  // As `evoprog evolve`: a budget given alone is the run's length.
+  const int generations = generations_arg ? *generations_arg : (budget_s > 0 ? 0 : 30);
   if (generations < 0) throw bad("generations", std::to_string(generations), "must be 0 or more");
   if (!(budget_s >= 0) || !std::isfinite(budget_s))
     throw bad("budget_s", std::to_string(budget_s), "must be 0 or more");
@@ -469,6 +471,8 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, int generations,
   if (repeats < 1) throw bad("repeats", std::to_string(repeats), "at least one run per genome");
   if (final_repeats < 1) throw bad("final_repeats", std::to_string(final_repeats), "at least one run");
   if (final_candidates < 1) throw bad("final_candidates", std::to_string(final_candidates), "at least one genome");
+  if (final_race < 0) throw bad("final_race", std::to_string(final_race), "must be 0 or more");
+  if (final_race_repeats < 1) throw bad("final_race_repeats", std::to_string(final_race_repeats), "at least one run");
   if (resample_top < 0) throw bad("resample_top", std::to_string(resample_top), "must be 0 or more");
   if (threads < 0) throw bad("threads", std::to_string(threads), "must be 0 (all cores) or more");
   if (missions < 1) throw bad("missions", std::to_string(missions), "at least one mission per scenario");
@@ -487,6 +491,8 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, int generations,
   opt.repeats = repeats;
   opt.final_repeats = final_repeats;
   opt.final_candidates = final_candidates;
+  opt.final_race = final_race;
+  opt.final_race_repeats = final_race_repeats;
   opt.resample_top = resample_top;
   opt.time = parse_time_mode(time, "time");
   opt.seed = seed;
@@ -810,12 +816,14 @@ PYBIND11_MODULE(evoprog, m) {
       });
 
   m.def("evolve", &evolve_py, py::arg("scenarios") = py::none(), py::kw_only(), py::arg("budget_s") = 0.0,
-        py::arg("generations") = 30, py::arg("seed") = 1, py::arg("threads") = 0, py::arg("cluster") = 20,
+        py::arg("generations") = py::none(), py::arg("seed") = 1, py::arg("threads") = 0, py::arg("cluster") = 20,
         py::arg("repeats") = 2, py::arg("expected_time_s") = 0.01, py::arg("onboard") = "ga", py::arg("time") = "model",
         py::arg("missions") = 1, py::arg("final_repeats") = 30, py::arg("final_candidates") = 16,
-        py::arg("resample_top") = 4, py::arg("w1") = 0.9, py::arg("w2") = 0.1, py::arg("progress") = py::none(),
+        py::arg("final_race") = 4, py::arg("final_race_repeats") = 100, py::arg("resample_top") = 4,
+        py::arg("w1") = 0.9, py::arg("w2") = 0.1, py::arg("progress") = py::none(),
         "The Evolutionary Programmer (paper section IV; as `evoprog evolve`): evolves the planner genome that suits "
-        "the scenarios best. scenarios: None, a path or Scenario, or a list of them; progress(record) is called "
+        "the scenarios best. scenarios: None, a path or Scenario, or a list of them; generations: 30 by default, "
+        "until budget_s when only budget_s is given; progress(record) is called "
         "after every generation with a dict (generation, best_f_ep, ...); returning False stops the evolution. "
         "Returns an Evolved.");
 

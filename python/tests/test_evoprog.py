@@ -261,10 +261,11 @@ def test_cost_model_errors_reach_python():
 def test_evolve_small_with_progress(tmp_path):
     seen = []
     e = evoprog.evolve(bowl_scenario(), generations=2, cluster=4, repeats=1, final_repeats=2, final_candidates=2,
-                       resample_top=0, seed=3, threads=1, progress=seen.append)
+                       final_race_repeats=3, resample_top=0, seed=3, threads=1, progress=seen.append)
     assert [r["generation"] for r in seen] == [0, 1, 2]
     assert 0 <= e.genome < 2**64 and e.genome_hex.startswith("0x")
-    assert e.score["runs"] == 2 and e.generations == 2
+    # Its fresh score: 2 runs of the re-scoring and 3 of the race of the two finalists.
+    assert e.score["runs"] == 5 and e.generations == 2
     r = e.plan(bowl_scenario(), seed=1)
     assert r.planner == "evolved" and r.waypoints.shape[1] == 3
     assert evoprog.plan(bowl_scenario(), planner=e, seed=1).fitness == r.fitness
@@ -274,7 +275,7 @@ def test_evolve_small_with_progress(tmp_path):
     assert evoprog.plan(bowl_scenario(), planner=f, seed=1).fitness == r.fitness
     # The same seed evolves the same genome, whatever the threads.
     e2 = evoprog.evolve(bowl_scenario(), generations=2, cluster=4, repeats=1, final_repeats=2, final_candidates=2,
-                        resample_top=0, seed=3, threads=2)
+                        final_race_repeats=3, resample_top=0, seed=3, threads=2)
     assert e2.genome == e.genome
 
 
@@ -296,6 +297,8 @@ def test_evolve_progress_errors_reach_python():
 def test_evolve_bad_options_name_the_option():
     with pytest.raises(evoprog.ConfigError, match="cluster: 1"):
         evoprog.evolve(cluster=1)
+    with pytest.raises(evoprog.ConfigError, match="final_race: -1"):
+        evoprog.evolve(final_race=-1)
     with pytest.raises(evoprog.ConfigError, match="time"):
         evoprog.evolve(time="wall")
     with pytest.raises(evoprog.ConfigError, match="unknown planner"):

@@ -131,6 +131,9 @@ SpsoBenchResult run_spso_bench(const SpsoBenchOptions& opt, const std::function<
     po.onboard = encode(find_planner("ga").spec);
     po.final_candidates = 4;
     po.final_repeats = 4;
+    // No race: SPSO's runs take 0.1-0.2 s each (docs/spso.md), 4 x 100 more
+    // would cost a minute; its finalists differ in cost, not in success.
+    po.final_race = 0;
     const auto t0 = std::chrono::steady_clock::now();
     auto evaluator = threads > 1 ? make_thread_evaluator({cost}, po, threads) : make_serial_evaluator({cost}, po);
     Programmer prog(po, *evaluator);

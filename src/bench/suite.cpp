@@ -188,6 +188,7 @@ Evolved evolve_on(const std::vector<std::shared_ptr<const CostModel>>& missions,
   o.budget_s = opt.evolve_budget_s;
   o.final_repeats = opt.quick ? 6 : 30;
   o.final_candidates = opt.quick ? 4 : 16;
+  o.final_race_repeats = opt.quick ? 6 : 100;
   o.seed = seed;
   o.onboard = encode(find_planner("ga").spec);
   o.fixed = fixed;

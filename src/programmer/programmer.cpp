@@ -103,6 +103,8 @@ constexpr double kFailurePenalty = 20.0;
 /// Under the model clock its run is cut inside the generation at this many
 /// run limits of model time (docs/programmer.md, "The run limit").
 constexpr double kRunCapFactor = 2.0;
+// The fewest runs per racer of a race shortened by the budget (Programmer::finalize).
+constexpr int kMinRaceRepeats = 10;
 
 RunOutcome run_genome(std::uint64_t genome, const std::shared_ptr<const CostModel>& mission, int mission_index,
                       std::uint64_t seed_base, int repetition, const ProgrammerOptions& opt) {
@@ -380,10 +382,23 @@ double Programmer::finalize_estimate_s(double elapsed) const {
   const double missions = static_cast<double>(per_block) / std::max(1, opt_.repeats);
   const double finalist_runs = opt_.final_repeats * missions;
   const std::vector<std::uint64_t> top = top_genomes(opt_.final_candidates);
-  if (!(work > 0)) return elapsed / static_cast<double>(runs) * static_cast<double>(top.size()) * finalist_runs;
-  double finalists = 0;
-  for (std::uint64_t g : top) finalists += cache_.at(g).time_s;
-  return finalists * finalist_runs * (elapsed / work);
+  // The race: its racers are not known before the re-scoring; the best by
+  // the evolution's score stand in for them.
+  const int racers = race_size(static_cast<int>(top.size()));
+  const double race_runs = opt_.final_race_repeats * missions;
+  if (!(work > 0))
+    return elapsed / static_cast<double>(runs) * (static_cast<double>(top.size()) * finalist_runs + racers * race_runs);
+  double finalists = 0, race = 0;
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    finalists += cache_.at(top[i]).time_s;
+    if (static_cast<int>(i) < racers) race += cache_.at(top[i]).time_s;
+  }
+  return (finalists * finalist_runs + race * race_runs) * (elapsed / work);
+}
+
+int Programmer::race_size(int finalists) const {
+  const int n = std::min(opt_.final_race, finalists);
+  return n >= 2 && opt_.final_race_repeats > 0 ? n : 0;
 }
 
 void Programmer::step() {
@@ -469,6 +484,7 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
                                                            const std::function<void(int, int)>& progress, int chunk) {
   const std::vector<std::uint64_t> top = top_genomes(k);
   std::vector<GenomeScore> fresh;
+  const double rescore_start = elapsed_before_ + (wall_now() - t0_);
   // In chunks (8 by default) for the progress and the budget; a genome's fresh
   // score depends only on (seed, genome), so the chunks give the scores one batch would.
   // The budget covers the re-scoring: the finalists come best first, and once
@@ -486,12 +502,52 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
     eval_.evaluate(part, rescore_seed(), repeats, got);
     fresh.insert(fresh.end(), got.begin(), got.end());
     last_chunk_s = elapsed_before_ + (wall_now() - t0_) - now;
-    if (progress) progress(static_cast<int>(fresh.size()), static_cast<int>(top.size()));
+    if (progress)
+      progress(static_cast<int>(fresh.size()), static_cast<int>(top.size()) + race_size(static_cast<int>(top.size())));
   }
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < fresh.size(); ++i)
-    if (fresh[i].f_ep > fresh[best].f_ep) best = i;
-  return {top[best], fresh[best]};
+  // The race (docs/programmer.md, "Terminate and output"): the best of k
+  // scores of 30 runs is biased upwards (a planner that succeeds on 96 % of
+  // the seeds passes 30 runs in three cases of ten), so the best few get
+  // final_race_repeats more fresh runs each and the best by all their fresh
+  // runs wins. Their new seeds depend only on (master seed, genome), so the
+  // result stays independent of threads and ranks.
+  std::vector<std::size_t> order(fresh.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return fresh[a].f_ep > fresh[b].f_ep; });
+  const int racers = race_size(static_cast<int>(fresh.size()));
+  if (racers > 0) {
+    // Its wall time, from the re-scoring's: wall seconds per second of run time.
+    const double rescore_wall = elapsed_before_ + (wall_now() - t0_) - rescore_start;
+    double rescore_work = 0, race_work = 0;
+    for (const GenomeScore& f : fresh) rescore_work += f.time_s * f.runs;
+    std::vector<std::uint64_t> genomes;
+    for (int i = 0; i < racers; ++i) {
+      const GenomeScore& f = fresh[order[i]];
+      genomes.push_back(top[order[i]]);
+      race_work += f.time_s * f.runs * static_cast<double>(opt_.final_race_repeats) / std::max(1, repeats);
+    }
+    // With a budget, the race runs as many runs per racer as fit in the time
+    // left (the reserve is an estimate, and the re-scoring may have taken
+    // longer): final_race_repeats, or half, a quarter, ... down to
+    // kMinRaceRepeats, the largest that fits on every process.
+    const double estimate = rescore_work > 0 ? race_work * rescore_wall / rescore_work : 0;
+    const double per_repeat = estimate / opt_.final_race_repeats;
+    const double left = opt_.budget_s - (elapsed_before_ + (wall_now() - t0_));
+    const bool bounded = started_ && opt_.budget_s > 0;
+    int race_repeats = opt_.final_race_repeats;
+    while (bounded && race_repeats > 0 && eval_.agree(race_repeats * per_repeat > left))
+      race_repeats = race_repeats / 2 >= std::min(kMinRaceRepeats, opt_.final_race_repeats) ? race_repeats / 2 : 0;
+    if (race_repeats > 0) {
+      std::vector<GenomeScore> got;
+      eval_.evaluate(genomes, race_seed(), race_repeats, got);
+      for (int i = 0; i < racers; ++i) fresh[order[i]] = merge_scores(fresh[order[i]], got[i], opt_);
+      if (progress) progress(static_cast<int>(fresh.size()) + racers, static_cast<int>(top.size()) + racers);
+      std::stable_sort(order.begin(), order.begin() + racers,
+                       [&](std::size_t a, std::size_t b) { return fresh[a].f_ep > fresh[b].f_ep; });
+    }
+  }
+  return {top[order[0]], fresh[order[0]]};
 }
 
 namespace {

@@ -35,6 +35,8 @@ json options_to_json(const ProgrammerOptions& o) {
             {"repeats", o.repeats},
             {"final_repeats", o.final_repeats},
             {"final_candidates", o.final_candidates},
+            {"final_race", o.final_race},
+            {"final_race_repeats", o.final_race_repeats},
             {"resample_top", o.resample_top},
             {"resample_rounds", o.resample_rounds},
             {"crossover_rate", o.crossover_rate},
@@ -151,6 +153,9 @@ ProgrammerOptions read_options(const Reader& r) {
   o.repeats = r.small("repeats", 1);
   o.final_repeats = r.small("final_repeats", 0);
   o.final_candidates = r.small("final_candidates", 1);
+  // Planner files written before the race (December 2026) had none.
+  o.final_race = r.has("final_race") ? r.small("final_race", 0) : 0;
+  o.final_race_repeats = r.has("final_race_repeats") ? r.small("final_race_repeats", 0) : 0;
   o.resample_top = r.small("resample_top", 0);
   o.resample_rounds = r.small("resample_rounds", 0);
   o.crossover_rate = r.number("crossover_rate");

@@ -179,7 +179,9 @@ long ep_planner_runs(const std::string& checkpoint_file, const ProgrammerOptions
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", checkpoint_file, e.what()));
   }
-  return runs + std::min<long>(opt.final_candidates, genomes) * opt.final_repeats * missions;
+  const long finalists = std::min<long>(opt.final_candidates, genomes);
+  const long racers = std::min<long>(opt.final_race, finalists) >= 2 ? std::min<long>(opt.final_race, finalists) : 0;
+  return runs + (finalists * opt.final_repeats + racers * opt.final_race_repeats) * missions;
 }
 
 bool irace_available(const std::string& rscript, std::string* why) {

@@ -77,6 +77,8 @@ bad "resume missing file" "--resume --checkpoint $tmp/none-ck.json" "none-ck.jso
 bad "preset seeds" "--preset dense --preset-seeds 5-2" "--preset-seeds 5-2"
 bad "final candidates" "--final-candidates 0" "--final-candidates 0"
 bad "resample top" "--resample-top -1" "--resample-top -1"
+bad "final race" "--final-race -1" "--final-race -1"
+bad "final race repeats" "--final-race-repeats 0" "--final-race-repeats 0"
 [ ! -e "$tmp/c.jpg" ] || { echo "FAIL wrote c.jpg"; fail=1; }
 
 # Several presets: every preset with every seed of the range, in that order.
@@ -88,6 +90,22 @@ src = [s["source"] for s in p["scenarios"]]
 want = ["preset case1 seed 7", "preset case1 seed 8", "preset case2 seed 7", "preset case2 seed 8"]
 if src != want or p["missions"] != 4 or p["options"]["resample_top"] != 0 or p["options"]["final_candidates"] != 1:
     print("FAIL presets planner.json", src, p["missions"], p["options"]); sys.exit(1)
+PY
+
+# --generations: 30 by default, until the budget when --budget is given alone;
+# the race adds its runs to the reported planner's fresh score.
+tiny="--cluster 2 --repeats 1 --resample-top 0 --final-repeats 2 --final-candidates 3 -q"
+check "evolve default generations" "$ep evolve $tiny --final-race 2 --final-race-repeats 3 --output $tmp/g30.json"
+check "evolve budget alone" "$ep evolve $tiny --final-race 0 --budget 1s --output $tmp/gbudget.json"
+python3 - "$tmp/g30.json" "$tmp/gbudget.json" <<'PY' || fail=1
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+if a["options"]["generations"] != 30 or a["generations"] != 30 or b["options"]["generations"] != 0:
+    print("FAIL generations", a["options"]["generations"], a["generations"], b["options"]["generations"]); sys.exit(1)
+if (a["options"]["final_race"], a["options"]["final_race_repeats"], a["scores"]["rescored"]["runs"]) != (2, 3, 5):
+    print("FAIL race", a["options"], a["scores"]["rescored"]); sys.exit(1)
+if b["options"]["final_race"] != 0 or b["scores"]["rescored"]["runs"] != 2:
+    print("FAIL no race", b["options"], b["scores"]["rescored"]); sys.exit(1)
 PY
 
 # adapt: the comparison table.

@@ -32,12 +32,13 @@ inline std::vector<std::shared_ptr<const CostModel>> default_missions() {
 }
 
 /// A small evolution from the on-board GA: 3 generations, 1 run per genome,
-/// runs capped at 5·E_t = 10 ms of model time.
+/// runs capped at 5·E_t = 10 ms of model time, a race of 4 runs per racer.
 inline ProgrammerOptions small_evolution(int cluster, std::uint64_t seed) {
   ProgrammerOptions o;
   o.cluster = cluster;
   o.generations = 3;
   o.repeats = 1;
+  o.final_race_repeats = 4;
   o.expected_time_s = 0.002;
   o.seed = seed;
   o.onboard = encode(find_planner("ga").spec);

@@ -3,6 +3,9 @@
 // runner's cost is EP's score of the run. Needs no R.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -61,6 +64,21 @@ TEST(Irace, EveryFieldValueSetsItsBits) {
   EXPECT_THROW(genome_from_irace({"nI=8"}), ConfigError);
   EXPECT_THROW(genome_from_irace({"Nope=1"}), ConfigError);
   EXPECT_THROW(genome_from_irace({"nI"}), ConfigError);
+}
+
+TEST(Irace, EpsRunsAreItsCacheTheRescoringAndTheRace) {
+  // irace gets as many planner runs as EP's search used: every run of every
+  // genome it scored, the re-scoring of its finalists and their race.
+  const std::string file = (std::filesystem::temp_directory_path() / "evoprog-irace-ck-test.json").string();
+  std::ofstream(file)
+      << R"({"kind": "evoprog-checkpoint", "cache": {"1": {"runs": 10}, "2": {"runs": 4}, "3": {"runs": 2}}})";
+  ProgrammerOptions o;
+  o.final_candidates = 2, o.final_repeats = 30, o.final_race = 4, o.final_race_repeats = 100;
+  EXPECT_EQ(ep_planner_runs(file, o, 1), 16 + 2 * 30 + 2 * 100);  // two finalists, both race
+  EXPECT_EQ(ep_planner_runs(file, o, 3), 16 + 3 * (2 * 30 + 2 * 100));
+  o.final_race = 0;
+  EXPECT_EQ(ep_planner_runs(file, o, 1), 16 + 2 * 30);
+  std::remove(file.c_str());
 }
 
 TEST(Irace, RunCostIsEpsScoreOfTheRun) {

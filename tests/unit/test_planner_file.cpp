@@ -54,6 +54,8 @@ PlannerFile sample() {
   p.options.w2 = 0.2;
   p.options.repeats = 1;
   p.options.final_repeats = 5;
+  p.options.final_race = 3;
+  p.options.final_race_repeats = 50;
   p.options.time = TimeMode::Measured;
   p.options.seed = 3;
   p.options.onboard = p.onboard;
@@ -97,6 +99,8 @@ TEST(PlannerFile, RoundTrip) {
   EXPECT_EQ(q.options.w2, 0.2);
   EXPECT_EQ(q.options.repeats, 1);
   EXPECT_EQ(q.options.final_repeats, 5);
+  EXPECT_EQ(q.options.final_race, 3);
+  EXPECT_EQ(q.options.final_race_repeats, 50);
   EXPECT_EQ(q.options.time, TimeMode::Measured);
   EXPECT_EQ(q.options.seed, 3u);
   EXPECT_EQ(q.options.onboard, p.onboard);
@@ -104,6 +108,16 @@ TEST(PlannerFile, RoundTrip) {
   EXPECT_EQ(q.version, "0.1.0");
   // Saved again, the file is the same text.
   EXPECT_EQ(planner_file_to_json(q).dump(), planner_file_to_json(p).dump());
+}
+
+TEST(PlannerFile, AFileFromBeforeTheRaceReadsAsNoRace) {
+  nlohmann::json j = planner_file_to_json(sample());
+  ASSERT_TRUE(j["options"].contains("final_race"));
+  j["options"].erase("final_race");
+  j["options"].erase("final_race_repeats");
+  const PlannerFile q = planner_file_from_json(j, "old.json");
+  EXPECT_EQ(q.options.final_race, 0);
+  EXPECT_EQ(q.options.final_race_repeats, 0);
 }
 
 TEST(PlannerFile, WritesEverySlotByName) {

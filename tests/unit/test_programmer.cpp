@@ -287,6 +287,7 @@ TEST(Programmer, FinalizeEstimateCostsTheFinalistsAtTheirOwnRunTime) {
   o.w1 = 1, o.w2 = 0;  // F_EP by fitness alone, so that the finalists are the slow genomes
   o.final_candidates = 3;
   o.final_repeats = 4;
+  o.final_race = 2, o.final_race_repeats = 10;
   // The better half of the genomes (F below 1.5) runs 20 times longer:
   // EP's finalists are often its slowest planners.
   RecordingEvaluator ev(o, [](double f) { return f < 1.5 ? 0.02 : 0.001; });
@@ -302,7 +303,9 @@ TEST(Programmer, FinalizeEstimateCostsTheFinalistsAtTheirOwnRunTime) {
     finalists += p.score_of(g).time_s;
   }
   const double elapsed = 2.0, per_genome = o.final_repeats * 1.0;  // one mission
-  EXPECT_NEAR(p.finalize_estimate_s(elapsed), finalists * per_genome * elapsed / work, 1e-12);
+  // The race: the two best by the evolution's score stand in for the racers.
+  const double race = (p.score_of(top[0]).time_s + p.score_of(top[1]).time_s) * o.final_race_repeats;
+  EXPECT_NEAR(p.finalize_estimate_s(elapsed), (finalists * per_genome + race) * elapsed / work, 1e-12);
   // Well above what the mean run time of the evolution predicts.
   EXPECT_GT(p.finalize_estimate_s(elapsed), 1.3 * elapsed / static_cast<double>(runs) * 3 * per_genome);
 }
@@ -329,8 +332,8 @@ TEST(Programmer, ARunIsCutInsideAGenerationAtTwiceTheRunLimit) {
 
 TEST(Programmer, FinalizeStopsAtTheBudget) {
   // A budget already spent: the first chunk of finalists is re-scored, the
-  // rest are left out and the best re-scored one wins; without a budget every
-  // finalist is re-scored.
+  // rest are left out and the best re-scored one wins (no race of one);
+  // without a budget every finalist is re-scored and the four race.
   for (const bool budget : {true, false}) {
     ProgrammerOptions o = small();
     o.generations = 2;
@@ -342,10 +345,67 @@ TEST(Programmer, FinalizeStopsAtTheBudget) {
     std::vector<int> done;
     const auto [best, score] = p.finalize(
         4, 2, [&](int d, int) { done.push_back(d); }, 1);
-    EXPECT_EQ(ev.seen.size() - before, budget ? 1u : 4u);
-    EXPECT_EQ(done, budget ? std::vector<int>{1} : std::vector<int>({1, 2, 3, 4}));
+    EXPECT_EQ(ev.seen.size() - before, budget ? 1u : 8u);
+    EXPECT_EQ(done, budget ? std::vector<int>{1} : std::vector<int>({1, 2, 3, 4, 8}));
+    EXPECT_EQ(score.runs, budget ? 2 : 2 + o.final_race_repeats);
     if (budget) {
       EXPECT_EQ(best, p.top_genomes(1)[0]);
+    }
+  }
+}
+
+/// Scores without planning, F from a hash of the genome as RecordingEvaluator,
+/// except that `unlucky` fails every run on the race's seeds: it was the
+/// best of the re-scoring by luck.
+class RaceEvaluator final : public GenomeEvaluator {
+ public:
+  RaceEvaluator(ProgrammerOptions o, std::uint64_t race_seed) : opt_(o), race_seed_(race_seed) {}
+  using GenomeEvaluator::evaluate;
+  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>& seed_bases, int repeats,
+                std::vector<GenomeScore>& out) override {
+    out.clear();
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      const std::uint64_t g = genomes[i];
+      const double f = 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
+      const bool fails = g == unlucky && seed_bases[i] == race_seed_;
+      if (seed_bases[i] == race_seed_) raced.push_back(g);
+      std::vector<RunOutcome> runs;
+      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(fails ? 4.0 : f, 0, !fails, 0.001, 10));
+      out.push_back(aggregate_runs(runs, opt_));
+    }
+  }
+  std::string name() const override { return "race"; }
+  std::uint64_t unlucky = 0;
+  std::vector<std::uint64_t> raced;
+
+ private:
+  ProgrammerOptions opt_;
+  std::uint64_t race_seed_;
+};
+
+TEST(Programmer, TheRaceUnmasksAFinalistLuckyOnItsRescoringSeeds) {
+  for (const int race : {3, 0}) {
+    ProgrammerOptions o = small();
+    o.final_race = race, o.final_race_repeats = 20;
+    RecordingEvaluator seeds_only(o);
+    RaceEvaluator ev(o, Programmer(o, seeds_only).race_seed());
+    Programmer p(o, ev);
+    p.run();
+    const std::vector<std::uint64_t> top = p.top_genomes(5);
+    ASSERT_EQ(top.size(), 5u);
+    ev.unlucky = top[0];  // the best of the evolution and of the re-scoring
+    const auto [best, score] = p.finalize(5, 6);
+    if (race > 0) {
+      // The three best re-scored finalists raced, on the race's seeds; the
+      // lucky one failed there, and the second best wins on all its 26 runs.
+      EXPECT_EQ(ev.raced, std::vector<std::uint64_t>(top.begin(), top.begin() + 3));
+      EXPECT_EQ(best, top[1]);
+      EXPECT_EQ(score.runs, 6 + 20);
+      EXPECT_EQ(score.success, 1.0);
+    } else {
+      EXPECT_TRUE(ev.raced.empty());
+      EXPECT_EQ(best, top[0]);
+      EXPECT_EQ(score.runs, 6);
     }
   }
 }

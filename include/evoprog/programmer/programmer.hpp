@@ -34,6 +34,8 @@ struct ProgrammerOptions {
   int repeats = 2;                  ///< planning runs (seeds) per genome and mission
   int final_repeats = 30;           ///< fresh seeds per mission for re-scoring the best genomes
   int final_candidates = 16;        ///< how many of the best genomes are re-scored on fresh seeds
+  int final_race = 4;               ///< the best re-scored finalists that race on more fresh seeds (< 2 = no race)
+  int final_race_repeats = 100;     ///< runs per mission of each racer (on a second fresh seed base)
   int resample_top = 4;             ///< each generation, the cluster's best genomes get more runs (0 = never)
   int resample_rounds = 4;          ///< at most this many extra blocks of `repeats` runs per genome
   double crossover_rate = 0.9;      ///< per pair, uniform crossover over the genome's fields
@@ -202,12 +204,17 @@ class Programmer {
   /// Re-scores a genome on fresh seeds (never used during the evolution).
   GenomeScore rescore(std::uint64_t genome, int repeats);
   /// The reported planner, robust against luck: the `k` best distinct genomes
-  /// ever scored are re-scored on `repeats` fresh seeds, and the best by the
-  /// re-scored F_EP wins. Returns it with its fresh score.
-  /// `progress(done, total)` is called after each chunk of `chunk` genomes (0 = an eighth of them).
+  /// ever scored are re-scored on `repeats` fresh seeds; then the
+  /// ProgrammerOptions::final_race best of them by the re-scored F_EP get
+  /// final_race_repeats more runs per mission on a second fresh seed base
+  /// (race_seed()), and the best racer by its F_EP over all its fresh runs
+  /// wins. Returns it with its fresh score (both stages merged).
+  /// `progress(done, total)` is called after each chunk of `chunk` genomes (0 = an eighth of them)
+  /// and after the race (the racers count in `total`).
   /// With a budget (ProgrammerOptions::budget_s), a chunk that would end past it
   /// (judged by the last chunk's time) is not started: the best of the finalists
-  /// re-scored so far wins (the first chunk always runs).
+  /// re-scored so far wins (the first chunk always runs); the race runs only
+  /// when its estimated time (from the re-scoring's) fits in the budget.
   std::pair<std::uint64_t, GenomeScore> finalize(int k, int repeats, const std::function<void(int, int)>& progress = {},
                                                  int chunk = 0);
   /// The `k` best distinct genomes ever scored, by their evolution F_EP.
@@ -216,13 +223,15 @@ class Programmer {
   const GenomeScore& score_of(std::uint64_t genome) const { return cache_.at(genome); }
   /// The seed base of the re-scoring on fresh seeds (never used by the evolution).
   std::uint64_t rescore_seed() const { return derive_seed(opt_.seed, {0x46524553ULL}); }
+  /// The seed base of the finalists' race (fresh too, disjoint from rescore_seed()).
+  std::uint64_t race_seed() const { return derive_seed(opt_.seed, {0x46524553ULL, 0x52414345ULL}); }
   /// The seed base of a genome's block of runs: block 0 is its first scoring
   /// (the master seed), blocks 1.. are the resampling rounds.
   std::uint64_t resample_seed(int block) const;
   long evaluations() const { return evaluations_; }
-  /// The wall time finalize(final_candidates, final_repeats) is expected to take:
-  /// each finalist's mean run time, scaled by the ratio of the wall time so
-  /// far to the summed run times so far; the budget keeps it in reserve.
+  /// The wall time finalize(final_candidates, final_repeats) is expected to take,
+  /// the race included: each finalist's mean run time, scaled by the ratio of
+  /// the wall time so far to the summed run times so far; the budget keeps it in reserve.
   double finalize_estimate_s() const;
   /// The same after `elapsed_s` of wall time.
   double finalize_estimate_s(double elapsed_s) const;
@@ -232,6 +241,8 @@ class Programmer {
   void load_state(const std::string& json_text);
 
  private:
+  /// How many finalists race: final_race, at most `finalists`; 0 when fewer than two would.
+  int race_size(int finalists) const;
   void score_cluster();
   void resample();
   void record();
