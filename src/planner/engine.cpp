@@ -426,9 +426,10 @@ void Planner::check_end(const StopCondition& extra) {
     status_ = PlanStatus::Generations;
   else if (extra.max_evaluations > 0 && state_.evaluations >= extra.max_evaluations)
     status_ = PlanStatus::Evaluations;
-  else if (extra.max_seconds > 0 && el + last_generation_s_ >= extra.max_seconds)
-    // Not a generation that would end past the bound, judged by the last
-    // one: the bound holds (a run limit of 20 ms used to end at 21-23 ms).
+  else if (extra.max_seconds > 0 && el + (extra.seconds_hold ? mean_generation_s_ : 0.0) >= extra.max_seconds)
+    // Not a generation that would end past the bound, judged by the mean
+    // generation so far (the last one misjudges after a restart or an
+    // injection): the bound holds (a run limit of 20 ms used to end at 21-23 ms).
     status_ = PlanStatus::Time;
 }
 
@@ -452,10 +453,10 @@ void Planner::run(const StopCondition& extra, const Observer& observer, const st
   };
   check_end(extra);
   check_rule();
-  while (!done()) {
-    const double g0 = clock_s();
+  const double loop0 = clock_s();
+  for (int steps = 1; !done(); ++steps) {
     step();
-    last_generation_s_ = clock_s() - g0;
+    mean_generation_s_ = (clock_s() - loop0) / steps;
     if (!done()) check_end(extra);
     check_rule();
     if (!done() && cancel && cancel()) status_ = PlanStatus::Cancelled;

@@ -15,8 +15,12 @@ T min_set(T a, T b) {
 }  // namespace
 
 StopCondition tighter(const StopCondition& a, const StopCondition& b) {
-  return {min_set(a.max_generations, b.max_generations), min_set(a.max_evaluations, b.max_evaluations),
-          min_set(a.max_seconds, b.max_seconds)};
+  StopCondition c{min_set(a.max_generations, b.max_generations), min_set(a.max_evaluations, b.max_evaluations),
+                  min_set(a.max_seconds, b.max_seconds)};
+  // The bound on seconds holds if the one that is taken holds (both, when equal).
+  c.seconds_hold =
+      (c.max_seconds == a.max_seconds && a.seconds_hold) || (c.max_seconds == b.max_seconds && b.seconds_hold);
+  return c;
 }
 
 GenomePlanner::GenomePlanner(std::string name, const PlannerSpec& spec, const StopCondition& limit, ClockKind clock,

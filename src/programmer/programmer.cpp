@@ -38,6 +38,7 @@ std::uint64_t job_seed(std::uint64_t master, std::uint64_t genome, int mission, 
 StopCondition run_limit(const ProgrammerOptions& opt) {
   StopCondition limit = opt.planner_limit;
   if (!(limit.max_seconds > 0)) limit.max_seconds = 5.0 * opt.expected_time_s;
+  limit.seconds_hold = true;  // the evolved planner's wall-time promise (docs/programmer.md "The run limit")
   return limit;
 }
 

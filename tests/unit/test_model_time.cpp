@@ -7,6 +7,8 @@
 
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/planner/engine.hpp"
+#include "evoprog/planner/path_planner.hpp"
+#include "evoprog/programmer/programmer.hpp"
 #include "evoprog/registry/planners.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/search/problem.hpp"
@@ -45,23 +47,32 @@ TEST(ModelTime, ThreatsCostTime) {
 }
 
 TEST(ModelTime, ARunLimitHoldsOnTheRunsClock) {
-  // StopCondition::max_seconds: a generation that the last one's length says
-  // would end past the bound is not started. The GA's generations cost about
-  // 0.5 ms of model time; a bound checked only after each generation ended up
-  // to one generation past it.
+  // StopCondition::seconds_hold (EP's run limit): a generation that the mean
+  // generation so far says would end past the bound is not started. The GA's
+  // generations cost about 0.5 ms of model time; without it the run ends at
+  // the first generation boundary past the bound, as a running-time criterion.
   const auto cost = cost_of(default_scenario());
   const PlannerSpec ga = find_planner("ga").spec;
   const double limit = 0.004;
-  double latest = 0;
+  double latest = 0, latest_classic = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     Planner p(ga, cost, seed, ClockKind::Model, EndingOverride{EndKind::Generations, 100000, 0});
-    p.run({.max_seconds = limit});
+    p.run({.max_seconds = limit, .seconds_hold = true});
     EXPECT_EQ(p.status(), PlanStatus::Time) << seed;
     EXPECT_LE(p.model_time_s(), limit) << seed;
     latest = std::max(latest, p.model_time_s());
+    Planner q(ga, cost, seed, ClockKind::Model, EndingOverride{EndKind::Generations, 100000, 0});
+    q.run({.max_seconds = limit});
+    EXPECT_GE(q.model_time_s(), limit) << seed;
+    latest_classic = std::max(latest_classic, q.model_time_s());
   }
   // Not stopped early either: the latest run ends within 0.5 ms of the bound.
   EXPECT_GT(latest, limit - 0.0005);
+  EXPECT_GT(latest_classic, limit);
+  // EP's run limit holds; tighter() keeps the flag of the bound it takes.
+  EXPECT_TRUE(run_limit(ProgrammerOptions{}).seconds_hold);
+  EXPECT_TRUE(tighter({.max_seconds = 0.02, .seconds_hold = true}, {.max_seconds = 0.05}).seconds_hold);
+  EXPECT_FALSE(tighter({.max_seconds = 0.02, .seconds_hold = true}, {.max_seconds = 0.01}).seconds_hold);
 }
 
 TEST(ModelTime, IsTheEvaluationsAndTheCountedWork) {

@@ -171,7 +171,7 @@ class Planner {
   EndKind end_kind_ = EndKind::Generations;  // the spec's End, or the override's
   std::chrono::steady_clock::time_point t0_;
   double time_limit_s_ = 0;
-  double last_generation_s_ = 0;  ///< the clock time of the last generation (StopCondition::max_seconds)
+  double mean_generation_s_ = 0;  ///< the mean clock time of a generation of run() (StopCondition::max_seconds)
   ClockKind clock_ = ClockKind::Wall;
   Deadline deadline_;
   ModelRates rates_;

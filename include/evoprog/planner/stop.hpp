@@ -15,9 +15,12 @@ namespace evoprog {
 struct StopCondition {
   int max_generations = 0;
   long max_evaluations = 0;
-  /// A bound on the run's clock that holds: a generation is not started when
-  /// the last one's length says it would end past the bound (docs/speed.md).
   double max_seconds = 0;
+  /// max_seconds holds: a generation is not started when the mean generation
+  /// so far says it would end past it (EP's run limit 5·E_t, run_limit();
+  /// docs/programmer.md "The run limit"). Otherwise the run ends at the first
+  /// generation boundary past it, as a running-time ending criterion.
+  bool seconds_hold = false;
 };
 
 /// Why a planner run ended (Planner::status, PlanOutcome::status).
