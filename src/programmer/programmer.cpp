@@ -348,7 +348,7 @@ void Programmer::record() {
   r.best_success = best_score_.success;
   r.best_time_s = best_score_.time_s;
   r.evaluations = evaluations_;
-  r.elapsed_s = elapsed_before_ + (wall_now() - t0_);
+  r.elapsed_s = elapsed_s();
   r.evals_per_s = r.elapsed_s > 0 ? static_cast<double>(evaluations_) / r.elapsed_s : 0;
   log_.push_back(r);
 }
@@ -358,11 +358,12 @@ bool Programmer::done() const {
   if (opt_.generations > 0 && generation_ >= opt_.generations) return true;
   // The clocks of several ranks differ: all ranks stop when any one's budget has run out.
   // The budget covers the re-scoring of the finalists too (finalize_estimate_s).
-  return opt_.budget_s > 0 &&
-         eval_.agree(elapsed_before_ + (wall_now() - t0_) + finalize_estimate_s() >= opt_.budget_s);
+  return opt_.budget_s > 0 && eval_.agree(elapsed_s() + finalize_estimate_s() >= opt_.budget_s);
 }
 
-double Programmer::finalize_estimate_s() const { return finalize_estimate_s(elapsed_before_ + (wall_now() - t0_)); }
+double Programmer::elapsed_s() const { return elapsed_before_ + (wall_now() - t0_); }
+
+double Programmer::finalize_estimate_s() const { return finalize_estimate_s(elapsed_s()); }
 
 double Programmer::finalize_estimate_s(double elapsed) const {
   // finalize() runs final_candidates genomes x final_repeats x missions (a
@@ -415,10 +416,9 @@ void Programmer::step() {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scores_[a].f_ep > scores_[b].f_ep; });
   // Progress by generations; with a budget alone by wall time, agreed between
   // the ranks of a cluster so that they all take the same step.
-  const double progress =
-      opt_.generations > 0
-          ? static_cast<double>(generation_) / opt_.generations
-          : (eval_.agree((elapsed_before_ + wall_now() - t0_) / opt_.budget_s >= opt_.later_stage) ? 1.0 : 0.0);
+  const double progress = opt_.generations > 0
+                              ? static_cast<double>(generation_) / opt_.generations
+                              : (eval_.agree(elapsed_s() / opt_.budget_s >= opt_.later_stage) ? 1.0 : 0.0);
   const std::vector<double> weight = breeding_weights(scores_, progress, opt_);
   double total = 0;
   for (double w : weight) total += w;
@@ -485,7 +485,7 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
                                                            const std::function<void(int, int)>& progress, int chunk) {
   const std::vector<std::uint64_t> top = top_genomes(k);
   std::vector<GenomeScore> fresh;
-  const double rescore_start = elapsed_before_ + (wall_now() - t0_);
+  const double rescore_start = elapsed_s();
   // In chunks (8 by default) for the progress and the budget; a genome's fresh
   // score depends only on (seed, genome), so the chunks give the scores one batch would.
   // The budget covers the re-scoring: the finalists come best first, and once
@@ -495,14 +495,14 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
       static_cast<std::size_t>(chunk > 0 ? chunk : std::max(1, (static_cast<int>(top.size()) + 7) / 8));
   double last_chunk_s = 0;
   for (std::size_t at = 0; at < top.size(); at += step) {
-    const double now = elapsed_before_ + (wall_now() - t0_);
+    const double now = elapsed_s();
     if (at > 0 && started_ && opt_.budget_s > 0 && eval_.agree(now + last_chunk_s > opt_.budget_s)) break;
     const std::vector<std::uint64_t> part(top.begin() + static_cast<long>(at),
                                           top.begin() + static_cast<long>(std::min(top.size(), at + step)));
     std::vector<GenomeScore> got;
     eval_.evaluate(part, rescore_seed(), repeats, got);
     fresh.insert(fresh.end(), got.begin(), got.end());
-    last_chunk_s = elapsed_before_ + (wall_now() - t0_) - now;
+    last_chunk_s = elapsed_s() - now;
     if (progress)
       progress(static_cast<int>(fresh.size()), static_cast<int>(top.size()) + race_size(static_cast<int>(top.size())));
   }
@@ -519,7 +519,7 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   const int racers = race_size(static_cast<int>(fresh.size()));
   if (racers > 0) {
     // Its wall time, from the re-scoring's: wall seconds per second of run time.
-    const double rescore_wall = elapsed_before_ + (wall_now() - t0_) - rescore_start;
+    const double rescore_wall = elapsed_s() - rescore_start;
     double rescore_work = 0, race_work = 0;
     for (const GenomeScore& f : fresh) rescore_work += f.time_s * f.runs;
     std::vector<std::uint64_t> genomes;
@@ -534,7 +534,7 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
     // kMinRaceRepeats, the largest that fits on every process.
     const double estimate = rescore_work > 0 ? race_work * rescore_wall / rescore_work : 0;
     const double per_repeat = estimate / opt_.final_race_repeats;
-    const double left = opt_.budget_s - (elapsed_before_ + (wall_now() - t0_));
+    const double left = opt_.budget_s - elapsed_s();
     const bool bounded = started_ && opt_.budget_s > 0;
     int race_repeats = opt_.final_race_repeats;
     while (bounded && race_repeats > 0 && eval_.agree(race_repeats * per_repeat > left))
@@ -630,7 +630,7 @@ std::string Programmer::save_state() const {
   j["best"] = genome_to_hex(best_);
   j["best_score"] = score_json(best_score_);
   j["evaluations"] = evaluations_;
-  j["elapsed_s"] = elapsed_before_ + (wall_now() - t0_);
+  j["elapsed_s"] = elapsed_s();
   nlohmann::json lg = nlohmann::json::array();
   for (const auto& r : log_)
     lg.push_back({r.generation, r.best_f_ep, r.median_f_ep, genome_to_hex(r.best_genome), r.best_fitness,

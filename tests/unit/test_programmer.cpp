@@ -224,27 +224,33 @@ TEST(Programmer, BadSettingsAreClearErrors) {
 namespace evoprog {
 namespace {
 
-/// Scores without planning (F from a hash of the genome) and records every genome it is given;
-/// `time_of(F)` gives a run's time (1 ms unless said).
+/// Scores without planning (F from a hash of the genome) and records every
+/// genome it is given with its seed base; `time_of(F)` gives a run's time
+/// (1 ms unless said); a genome fails every run on the seed bases where
+/// `fails(genome, seed_base)` says so (F 4).
 class RecordingEvaluator final : public GenomeEvaluator {
  public:
   explicit RecordingEvaluator(ProgrammerOptions o, std::function<double(double)> time_of = {})
       : opt_(o), time_of_(std::move(time_of)) {}
   using GenomeEvaluator::evaluate;
-  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>&, int repeats,
+  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>& seed_bases, int repeats,
                 std::vector<GenomeScore>& out) override {
     out.clear();
-    for (const std::uint64_t g : genomes) {
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      const std::uint64_t g = genomes[i];
       seen.push_back(g);
-      std::vector<RunOutcome> runs;
-      const double f = 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
+      seeds.push_back(seed_bases[i]);
+      const bool failed = fails && fails(g, seed_bases[i]);
+      const double f = failed ? 4.0 : 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
       const double t = time_of_ ? time_of_(f) : 0.001;
-      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, true, t, 10));
+      std::vector<RunOutcome> runs;
+      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, !failed, t, 10));
       out.push_back(aggregate_runs(runs, opt_));
     }
   }
   std::string name() const override { return "recording"; }
-  std::vector<std::uint64_t> seen;
+  std::vector<std::uint64_t> seen, seeds;
+  std::function<bool(std::uint64_t genome, std::uint64_t seed_base)> fails;
 
  private:
   ProgrammerOptions opt_;
@@ -354,56 +360,31 @@ TEST(Programmer, FinalizeStopsAtTheBudget) {
   }
 }
 
-/// Scores without planning, F from a hash of the genome as RecordingEvaluator,
-/// except that `unlucky` fails every run on the race's seeds: it was the
-/// best of the re-scoring by luck.
-class RaceEvaluator final : public GenomeEvaluator {
- public:
-  RaceEvaluator(ProgrammerOptions o, std::uint64_t race_seed) : opt_(o), race_seed_(race_seed) {}
-  using GenomeEvaluator::evaluate;
-  void evaluate(const std::vector<std::uint64_t>& genomes, const std::vector<std::uint64_t>& seed_bases, int repeats,
-                std::vector<GenomeScore>& out) override {
-    out.clear();
-    for (std::size_t i = 0; i < genomes.size(); ++i) {
-      const std::uint64_t g = genomes[i];
-      const double f = 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
-      const bool fails = g == unlucky && seed_bases[i] == race_seed_;
-      if (seed_bases[i] == race_seed_) raced.push_back(g);
-      std::vector<RunOutcome> runs;
-      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(fails ? 4.0 : f, 0, !fails, 0.001, 10));
-      out.push_back(aggregate_runs(runs, opt_));
-    }
-  }
-  std::string name() const override { return "race"; }
-  std::uint64_t unlucky = 0;
-  std::vector<std::uint64_t> raced;
-
- private:
-  ProgrammerOptions opt_;
-  std::uint64_t race_seed_;
-};
-
 TEST(Programmer, TheRaceUnmasksAFinalistLuckyOnItsRescoringSeeds) {
   for (const int race : {3, 0}) {
     ProgrammerOptions o = small();
     o.final_race = race, o.final_race_repeats = 20;
-    RecordingEvaluator seeds_only(o);
-    RaceEvaluator ev(o, Programmer(o, seeds_only).race_seed());
+    RecordingEvaluator ev(o);
     Programmer p(o, ev);
     p.run();
     const std::vector<std::uint64_t> top = p.top_genomes(5);
     ASSERT_EQ(top.size(), 5u);
-    ev.unlucky = top[0];  // the best of the evolution and of the re-scoring
+    // The best of the evolution and of the re-scoring fails on the race's seeds.
+    ev.fails = [&](std::uint64_t g, std::uint64_t seed_base) { return g == top[0] && seed_base == p.race_seed(); };
+    const std::size_t before = ev.seen.size();
     const auto [best, score] = p.finalize(5, 6);
+    std::vector<std::uint64_t> raced;
+    for (std::size_t i = before; i < ev.seen.size(); ++i)
+      if (ev.seeds[i] == p.race_seed()) raced.push_back(ev.seen[i]);
     if (race > 0) {
       // The three best re-scored finalists raced, on the race's seeds; the
       // lucky one failed there, and the second best wins on all its 26 runs.
-      EXPECT_EQ(ev.raced, std::vector<std::uint64_t>(top.begin(), top.begin() + 3));
+      EXPECT_EQ(raced, std::vector<std::uint64_t>(top.begin(), top.begin() + 3));
       EXPECT_EQ(best, top[1]);
       EXPECT_EQ(score.runs, 6 + 20);
       EXPECT_EQ(score.success, 1.0);
     } else {
-      EXPECT_TRUE(ev.raced.empty());
+      EXPECT_TRUE(raced.empty());
       EXPECT_EQ(best, top[0]);
       EXPECT_EQ(score.runs, 6);
     }

@@ -213,8 +213,8 @@ class Programmer {
   /// and after the race (the racers count in `total`).
   /// With a budget (ProgrammerOptions::budget_s), a chunk that would end past it
   /// (judged by the last chunk's time) is not started: the best of the finalists
-  /// re-scored so far wins (the first chunk always runs); the race runs only
-  /// when its estimated time (from the re-scoring's) fits in the budget.
+  /// re-scored so far wins (the first chunk always runs); the race runs as many
+  /// of its runs per racer as fit in the time left (halving, none below 10).
   std::pair<std::uint64_t, GenomeScore> finalize(int k, int repeats, const std::function<void(int, int)>& progress = {},
                                                  int chunk = 0);
   /// The `k` best distinct genomes ever scored, by their evolution F_EP.
@@ -241,6 +241,8 @@ class Programmer {
   void load_state(const std::string& json_text);
 
  private:
+  /// Wall seconds of this evolution so far, those before a resume included.
+  double elapsed_s() const;
   /// How many finalists race: final_race, at most `finalists`; 0 when fewer than two would.
   int race_size(int finalists) const;
   void score_cluster();
