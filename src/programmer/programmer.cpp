@@ -104,7 +104,7 @@ constexpr double kFailurePenalty = 20.0;
 /// Under the model clock its run is cut inside the generation at this many
 /// run limits of model time (docs/programmer.md, "The run limit").
 constexpr double kRunCapFactor = 2.0;
-// The fewest runs per racer of a race shortened by the budget (Programmer::finalize).
+// The fewest runs per racer (over all missions) of a race shortened by the budget (Programmer::finalize).
 constexpr int kMinRaceRepeats = 10;
 
 RunOutcome run_genome(std::uint64_t genome, const std::shared_ptr<const CostModel>& mission, int mission_index,
@@ -387,7 +387,7 @@ double Programmer::finalize_estimate_s(double elapsed) const {
   // The race: its racers are not known before the re-scoring; the best by
   // the evolution's score stand in for them.
   const int racers = race_size(static_cast<int>(top.size()));
-  const double race_runs = opt_.final_race_repeats * missions;
+  const double race_runs = race_repeats_per_mission(static_cast<int>(std::lround(missions))) * missions;
   if (!(work > 0))
     return elapsed / static_cast<double>(runs) * (static_cast<double>(top.size()) * finalist_runs + racers * race_runs);
   double finalists = 0, race = 0;
@@ -396,6 +396,11 @@ double Programmer::finalize_estimate_s(double elapsed) const {
     if (static_cast<int>(i) < racers) race += cache_.at(top[i]).time_s;
   }
   return (finalists * finalist_runs + race * race_runs) * (elapsed / work);
+}
+
+int Programmer::race_repeats_per_mission(int missions) const {
+  const int m = std::max(1, missions);
+  return (opt_.final_race_repeats + m - 1) / m;
 }
 
 int Programmer::race_size(int finalists) const {
@@ -493,6 +498,9 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   // the rest are left out; the first chunk always runs.
   const std::size_t step =
       static_cast<std::size_t>(chunk > 0 ? chunk : std::max(1, (static_cast<int>(top.size()) + 7) / 8));
+  // Progress counts runs per mission (a finalist's `repeats`, a racer's race
+  // runs), so that the time left it implies holds across the two stages.
+  int missions = 1, done_runs = 0, total_runs = 0;
   double last_chunk_s = 0;
   for (std::size_t at = 0; at < top.size(); at += step) {
     const double now = elapsed_s();
@@ -503,13 +511,18 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
     eval_.evaluate(part, rescore_seed(), repeats, got);
     fresh.insert(fresh.end(), got.begin(), got.end());
     last_chunk_s = elapsed_s() - now;
-    if (progress)
-      progress(static_cast<int>(fresh.size()), static_cast<int>(top.size()) + race_size(static_cast<int>(top.size())));
+    if (at == 0) {
+      missions = std::max(1, got.at(0).runs / std::max(1, repeats));
+      total_runs = static_cast<int>(top.size()) * repeats +
+                   race_size(static_cast<int>(top.size())) * race_repeats_per_mission(missions);
+    }
+    done_runs += static_cast<int>(part.size()) * repeats;
+    if (progress) progress(done_runs, total_runs);
   }
   // The race (docs/programmer.md, "Terminate and output"): the best of k
   // scores of 30 runs is biased upwards (a planner that succeeds on 96 % of
   // the seeds passes 30 runs in three cases of ten), so the best few get
-  // final_race_repeats more fresh runs each and the best by all their fresh
+  // final_race_repeats more fresh runs each (spread over the missions) and the best by all their fresh
   // runs wins. Their new seeds depend only on (master seed, genome), so the
   // result stays independent of threads and ranks.
   std::vector<std::size_t> order(fresh.size());
@@ -526,24 +539,33 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
     for (int i = 0; i < racers; ++i) {
       const GenomeScore& f = fresh[order[i]];
       genomes.push_back(top[order[i]]);
-      race_work += f.time_s * f.runs * static_cast<double>(opt_.final_race_repeats) / std::max(1, repeats);
+      race_work += f.time_s * f.runs * static_cast<double>(race_repeats_per_mission(missions)) / std::max(1, repeats);
     }
     // With a budget, the race runs as many runs per racer as fit in the time
     // left (the reserve is an estimate, and the re-scoring may have taken
-    // longer): final_race_repeats, or half, a quarter, ... down to
-    // kMinRaceRepeats, the largest that fits on every process.
+    // longer): all of its runs, or half, a quarter, ... down to
+    // kMinRaceRepeats runs over all missions, the most that fit on every process.
+    const int full = race_repeats_per_mission(missions);
     const double estimate = rescore_work > 0 ? race_work * rescore_wall / rescore_work : 0;
-    const double per_repeat = estimate / opt_.final_race_repeats;
+    const double per_repeat = estimate / full;
     const double left = opt_.budget_s - elapsed_s();
     const bool bounded = started_ && opt_.budget_s > 0;
-    int race_repeats = opt_.final_race_repeats;
+    const int fewest = (std::min(kMinRaceRepeats, opt_.final_race_repeats) + missions - 1) / missions;
+    int race_repeats = full;
     while (bounded && race_repeats > 0 && eval_.agree(race_repeats * per_repeat > left))
-      race_repeats = race_repeats / 2 >= std::min(kMinRaceRepeats, opt_.final_race_repeats) ? race_repeats / 2 : 0;
+      race_repeats = race_repeats / 2 >= fewest ? race_repeats / 2 : 0;
     if (race_repeats > 0) {
-      std::vector<GenomeScore> got;
-      eval_.evaluate(genomes, race_seed(), race_repeats, got);
-      for (int i = 0; i < racers; ++i) fresh[order[i]] = merge_scores(fresh[order[i]], got[i], opt_);
-      if (progress) progress(static_cast<int>(fresh.size()) + racers, static_cast<int>(top.size()) + racers);
+      // One racer at a time, for the progress line (a race can take minutes);
+      // its runs still spread over every thread, and the seeds depend only on
+      // (race seed, genome), so the scores are those of one batch.
+      total_runs = done_runs + racers * race_repeats;
+      for (int i = 0; i < racers; ++i) {
+        std::vector<GenomeScore> got;
+        eval_.evaluate({genomes[static_cast<std::size_t>(i)]}, race_seed(), race_repeats, got);
+        fresh[order[i]] = merge_scores(fresh[order[i]], got.at(0), opt_);
+        done_runs += race_repeats;
+        if (progress) progress(done_runs, total_runs);
+      }
       std::stable_sort(order.begin(), order.begin() + racers,
                        [&](std::size_t a, std::size_t b) { return fresh[a].f_ep > fresh[b].f_ep; });
     }

@@ -75,7 +75,9 @@ TEST(Irace, EpsRunsAreItsCacheTheRescoringAndTheRace) {
   ProgrammerOptions o;
   o.final_candidates = 2, o.final_repeats = 30, o.final_race = 4, o.final_race_repeats = 100;
   EXPECT_EQ(ep_planner_runs(file, o, 1), 16 + 2 * 30 + 2 * 100);  // two finalists, both race
-  EXPECT_EQ(ep_planner_runs(file, o, 3), 16 + 3 * (2 * 30 + 2 * 100));
+  // Over 30 missions a racer's 100 runs are 4 per mission.
+  EXPECT_EQ(ep_planner_runs(file, o, 30), 16 + (2 * 30 + 2 * 4) * 30);
+  EXPECT_EQ(ep_planner_runs(file, o, 3), 16 + 3 * (2 * 30 + 2 * 34));  // 100 runs over 3: 34 each
   o.final_race = 0;
   EXPECT_EQ(ep_planner_runs(file, o, 1), 16 + 2 * 30);
   std::remove(file.c_str());

@@ -244,12 +244,15 @@ class RecordingEvaluator final : public GenomeEvaluator {
       const double f = failed ? 4.0 : 1.0 + static_cast<double>((g * 0x9E3779B97F4A7C15ULL) >> 40) / (1 << 24);
       const double t = time_of_ ? time_of_(f) : 0.001;
       std::vector<RunOutcome> runs;
-      for (int r = 0; r < repeats; ++r) runs.push_back(outcome(f, 0, !failed, t, 10));
+      for (int r = 0; r < repeats * missions; ++r) runs.push_back(outcome(f, 0, !failed, t, 10));
       out.push_back(aggregate_runs(runs, opt_));
+      repeats_seen.push_back(repeats);
     }
   }
   std::string name() const override { return "recording"; }
+  int missions = 1;  ///< every genome runs `repeats` times on each of them
   std::vector<std::uint64_t> seen, seeds;
+  std::vector<int> repeats_seen;
   std::function<bool(std::uint64_t genome, std::uint64_t seed_base)> fails;
 
  private:
@@ -348,15 +351,44 @@ TEST(Programmer, FinalizeStopsAtTheBudget) {
     Programmer p(o, ev);
     p.run();
     const std::size_t before = ev.seen.size();
-    std::vector<int> done;
+    std::vector<std::pair<int, int>> done;
     const auto [best, score] = p.finalize(
-        4, 2, [&](int d, int) { done.push_back(d); }, 1);
+        4, 2, [&](int d, int t) { done.emplace_back(d, t); }, 1);
     EXPECT_EQ(ev.seen.size() - before, budget ? 1u : 8u);
-    EXPECT_EQ(done, budget ? std::vector<int>{1} : std::vector<int>({1, 2, 3, 4, 8}));
+    // Progress in runs per mission: 2 per finalist, then final_race_repeats
+    // per racer, one racer at a time; the total is that of the work planned.
+    const int r = o.final_race_repeats;
+    using Steps = std::vector<std::pair<int, int>>;
+    const int total = 8 + 4 * r;
+    Steps expected{{2, total}};
+    if (!budget) {
+      expected = {{2, total}, {4, total}, {6, total}, {8, total}};
+      for (int racer = 1; racer <= 4; ++racer) expected.emplace_back(8 + racer * r, total);
+    }
+    EXPECT_EQ(done, expected);
     EXPECT_EQ(score.runs, budget ? 2 : 2 + o.final_race_repeats);
     if (budget) {
       EXPECT_EQ(best, p.top_genomes(1)[0]);
     }
+  }
+}
+
+TEST(Programmer, TheRaceSpreadsItsRunsOverTheMissions) {
+  // 100 race runs over 30 missions: 4 per mission (at least one each), not
+  // 100 per mission; with one mission, all 100 on it.
+  for (const int missions : {30, 1}) {
+    ProgrammerOptions o = small();
+    o.generations = 1, o.final_race = 2, o.final_race_repeats = 100;
+    RecordingEvaluator ev(o);
+    ev.missions = missions;
+    Programmer p(o, ev);
+    p.run();
+    const std::size_t before = ev.repeats_seen.size();
+    const auto [best, score] = p.finalize(3, 2);
+    const int per_mission = missions == 30 ? 4 : 100;
+    EXPECT_EQ(std::vector<int>(ev.repeats_seen.begin() + static_cast<long>(before), ev.repeats_seen.end()),
+              std::vector<int>({2, 2, 2, per_mission, per_mission}));
+    EXPECT_EQ(score.runs, (2 + per_mission) * missions);
   }
 }
 

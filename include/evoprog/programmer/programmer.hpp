@@ -35,7 +35,7 @@ struct ProgrammerOptions {
   int final_repeats = 30;           ///< fresh seeds per mission for re-scoring the best genomes
   int final_candidates = 16;        ///< how many of the best genomes are re-scored on fresh seeds
   int final_race = 4;               ///< the best re-scored finalists that race on more fresh seeds (< 2 = no race)
-  int final_race_repeats = 100;     ///< runs per mission of each racer (on a second fresh seed base)
+  int final_race_repeats = 100;     ///< runs of each racer, spread over the missions, at least one per mission
   int resample_top = 4;             ///< each generation, the cluster's best genomes get more runs (0 = never)
   int resample_rounds = 4;          ///< at most this many extra blocks of `repeats` runs per genome
   double crossover_rate = 0.9;      ///< per pair, uniform crossover over the genome's fields
@@ -206,11 +206,12 @@ class Programmer {
   /// The reported planner, robust against luck: the `k` best distinct genomes
   /// ever scored are re-scored on `repeats` fresh seeds; then the
   /// ProgrammerOptions::final_race best of them by the re-scored F_EP get
-  /// final_race_repeats more runs per mission on a second fresh seed base
+  /// final_race_repeats more runs (spread over the missions, at least one per mission) on a second fresh seed base
   /// (race_seed()), and the best racer by its F_EP over all its fresh runs
   /// wins. Returns it with its fresh score (both stages merged).
   /// `progress(done, total)` is called after each chunk of `chunk` genomes (0 = an eighth of them)
-  /// and after the race (the racers count in `total`).
+  /// and after each racer; it counts runs per mission (a finalist counts `repeats`, a racer its
+  /// race runs), so that `total` is proportional to the work of both stages.
   /// With a budget (ProgrammerOptions::budget_s), a chunk that would end past it
   /// (judged by the last chunk's time) is not started: the best of the finalists
   /// re-scored so far wins (the first chunk always runs); the race runs as many
@@ -245,6 +246,8 @@ class Programmer {
   double elapsed_s() const;
   /// How many finalists race: final_race, at most `finalists`; 0 when fewer than two would.
   int race_size(int finalists) const;
+  /// A racer's runs per mission: final_race_repeats spread over the missions, at least one each.
+  int race_repeats_per_mission(int missions) const;
   void score_cluster();
   void resample();
   void record();
