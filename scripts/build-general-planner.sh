@@ -7,7 +7,7 @@
 # budget held in every genome: one population of 40 individuals, 100
 # generations (--fix). Its genome is the registry's "hhpso"
 # (src/planner/named_planner.cpp). Writes general.json and general.csv here
-# (examples/ holds the committed copies). Usage: scripts/build-general-planner.sh [BUILD_DIR]
+# (committed as examples/general-planner.json and examples/general-convergence.csv). Usage: scripts/build-general-planner.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ep="${1:-build}/bin/evoprog"

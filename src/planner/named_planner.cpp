@@ -123,11 +123,23 @@ const std::vector<NamedPlanner>& builtin_planners() {
         {"cipde", "DE/rand/1 with collective information against stagnation (Pan et al. 2020)", cipde_spec()},
         {"mwps", "modified wolf pack search: safari toward the best scout (YongBo et al. 2017)", mwps_spec()},
         {"hsgwo", "HSGWO-MSOS: commensalism and simplified grey wolf optimiser (Qu et al. 2020)", hsgwo_spec()},
-        // HHPSO (section V.B): the planner EP evolved over many scenarios, rebuilt by
-        // scripts/build-hhpso.sh (20 scenarios of case1..case4, seeds 101-105; output in
-        // examples/hhpso-planner.json). It runs under the limit it was evolved with:
-        // 100 000 evaluations and 5·E_t = 50 ms of model time.
-        {"hhpso", "general planner evolved by EP over 20 scenarios of case1..case4 (scripts/build-hhpso.sh)",
+        // HHPSO (section V.B): the planner EP evolved over many scenarios "with
+        // uniform evolution generations and population size", rebuilt by
+        // scripts/build-general-planner.sh (100 scenarios: ten presets, seeds
+        // 101-110; one population of 40, 100 generations held by --fix; output in
+        // examples/general-planner.json). Both run under the limit they were
+        // evolved with: 100 000 evaluations and 5·E_t = 50 ms of model time.
+        {"hhpso",
+         "general planner evolved by EP over 100 scenarios of ten presets, 40 individuals x 100 generations "
+         "(scripts/build-general-planner.sh)",
+         decode(0x07247983b43019b5ULL), StopCondition{.max_evaluations = 100000, .max_seconds = 0.05},
+         ClockKind::Model},
+        // The registry's hhpso until 2026-12-16: EP over 20 scenarios of case1..case4
+        // (seeds 101-105), every genome field free (scripts/build-hhpso.sh,
+        // examples/hhpso-planner.json).
+        {"hhpso-cases",
+         "general planner evolved by EP over 20 scenarios of case1..case4, population and generations free "
+         "(scripts/build-hhpso.sh; the hhpso until 2026-12-16)",
          decode(0x1da03d11352c0618ULL), StopCondition{.max_evaluations = 100000, .max_seconds = 0.05},
          ClockKind::Model},
     };

@@ -20,8 +20,9 @@ namespace {
 
 // Success rates (%) recorded in docs/results.md: planner -> case1..case4.
 const std::map<std::string, std::array<int, 4>> kRecorded = {
-    {"ga", {77, 57, 80, 17}},   {"cipso", {70, 43, 80, 17}}, {"jade", {60, 23, 73, 13}},  {"cipde", {63, 43, 83, 23}},
-    {"mwps", {80, 63, 87, 47}}, {"hsgwo", {47, 20, 73, 3}},  {"hhpso", {83, 70, 90, 63}},
+    {"ga", {77, 57, 80, 17}},    {"cipso", {70, 43, 80, 17}},       {"jade", {60, 23, 73, 13}},
+    {"cipde", {63, 43, 83, 23}}, {"mwps", {80, 63, 87, 47}},        {"hsgwo", {47, 20, 73, 3}},
+    {"hhpso", {90, 80, 90, 63}}, {"hhpso-cases", {83, 63, 87, 40}},
 };
 
 TEST(StatisticalNamed, ComparisonCases) {
