@@ -14,7 +14,9 @@ DY asked. The limits are the constants of the paper's heights (beta = -0.3257,
 alpha = 0.4211 near the ground); the ground is interpolated bilinearly as in
 Terrain::height. An approximation for a question (docs/results-bench.md, "The
 high mountain"), not part of the product: a grid terrain, no threats, no
-no-fly zones.
+no-fly zones; conservative, since every step of DX must keep the clearance
+where the model checks waypoints only (near the take-off a small DY can
+fail where real paths succeed); y_R moves in steps of 1.
 
 Usage: scripts/corridor-feasibility.py SCENARIO.json [--dy 2 4 6 24] [--tolerance 0.1]
 """
