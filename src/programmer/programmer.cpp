@@ -387,7 +387,7 @@ double Programmer::finalize_estimate_s(double elapsed) const {
   // The race: its racers are not known before the re-scoring; the best by
   // the evolution's score stand in for them.
   const int racers = race_size(static_cast<int>(top.size()));
-  const double race_runs = race_repeats_per_mission(static_cast<int>(std::lround(missions))) * missions;
+  const double race_runs = race_repeats_per_mission(opt_, static_cast<int>(std::lround(missions))) * missions;
   if (!(work > 0))
     return elapsed / static_cast<double>(runs) * (static_cast<double>(top.size()) * finalist_runs + racers * race_runs);
   double finalists = 0, race = 0;
@@ -398,9 +398,9 @@ double Programmer::finalize_estimate_s(double elapsed) const {
   return (finalists * finalist_runs + race * race_runs) * (elapsed / work);
 }
 
-int Programmer::race_repeats_per_mission(int missions) const {
+int race_repeats_per_mission(const ProgrammerOptions& opt, int missions) {
   const int m = std::max(1, missions);
-  return (opt_.final_race_repeats + m - 1) / m;
+  return (opt.final_race_repeats + m - 1) / m;
 }
 
 int Programmer::race_size(int finalists) const {
@@ -514,7 +514,7 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
     if (at == 0) {
       missions = std::max(1, got.at(0).runs / std::max(1, repeats));
       total_runs = static_cast<int>(top.size()) * repeats +
-                   race_size(static_cast<int>(top.size())) * race_repeats_per_mission(missions);
+                   race_size(static_cast<int>(top.size())) * race_repeats_per_mission(opt_, missions);
     }
     done_runs += static_cast<int>(part.size()) * repeats;
     if (progress) progress(done_runs, total_runs);
@@ -533,19 +533,19 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   if (racers > 0) {
     // Its wall time, from the re-scoring's: wall seconds per second of run time.
     const double rescore_wall = elapsed_s() - rescore_start;
+    const int full = race_repeats_per_mission(opt_, missions);
     double rescore_work = 0, race_work = 0;
     for (const GenomeScore& f : fresh) rescore_work += f.time_s * f.runs;
     std::vector<std::uint64_t> genomes;
     for (int i = 0; i < racers; ++i) {
       const GenomeScore& f = fresh[order[i]];
       genomes.push_back(top[order[i]]);
-      race_work += f.time_s * f.runs * static_cast<double>(race_repeats_per_mission(missions)) / std::max(1, repeats);
+      race_work += f.time_s * f.runs * static_cast<double>(full) / std::max(1, repeats);
     }
     // With a budget, the race runs as many runs per racer as fit in the time
     // left (the reserve is an estimate, and the re-scoring may have taken
     // longer): all of its runs, or half, a quarter, ... down to
     // kMinRaceRepeats runs over all missions, the most that fit on every process.
-    const int full = race_repeats_per_mission(missions);
     const double estimate = rescore_work > 0 ? race_work * rescore_wall / rescore_work : 0;
     const double per_repeat = estimate / full;
     const double left = opt_.budget_s - elapsed_s();

@@ -181,10 +181,8 @@ long ep_planner_runs(const std::string& checkpoint_file, const ProgrammerOptions
   }
   const long finalists = std::min<long>(opt.final_candidates, genomes);
   const long racers = std::min<long>(opt.final_race, finalists) >= 2 ? std::min<long>(opt.final_race, finalists) : 0;
-  // A racer's runs are spread over the missions, at least one each (Programmer::finalize).
-  const long m = std::max(1, missions);
-  const long race_per_mission = (opt.final_race_repeats + m - 1) / m;
-  return runs + (finalists * opt.final_repeats + racers * race_per_mission) * m;
+  const long race = race_repeats_per_mission(opt, missions);
+  return runs + (finalists * opt.final_repeats + racers * race) * std::max(1, missions);
 }
 
 bool irace_available(const std::string& rscript, std::string* why) {

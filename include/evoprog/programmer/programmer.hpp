@@ -137,6 +137,10 @@ ClockKind run_clock(const ProgrammerOptions& opt);
 /// summed evaluations, F_EP recomputed): how resampled runs join a score.
 GenomeScore merge_scores(const GenomeScore& a, const GenomeScore& b, const ProgrammerOptions& opt);
 
+/// A racer's runs per mission in Programmer::finalize: opt.final_race_repeats
+/// spread over the missions, at least one on each.
+int race_repeats_per_mission(const ProgrammerOptions& opt, int missions);
+
 /// Eq. `F_EP`: 1 / (W1·F + W2·F_t/E_t).
 double f_ep(double fitness, double time_s, const ProgrammerOptions& opt);
 
@@ -246,8 +250,6 @@ class Programmer {
   double elapsed_s() const;
   /// How many finalists race: final_race, at most `finalists`; 0 when fewer than two would.
   int race_size(int finalists) const;
-  /// A racer's runs per mission: final_race_repeats spread over the missions, at least one each.
-  int race_repeats_per_mission(int missions) const;
   void score_cluster();
   void resample();
   void record();
