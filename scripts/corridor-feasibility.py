@@ -62,7 +62,7 @@ def main():
     d = math.hypot(gx_ - sx, gy_ - sy)
     c, s = (gx_ - sx) / d, (gy_ - sy) / d
     world = lambda xr, yr: (sx + xr * c - yr * s, sy + xr * s + yr * c)
-    margin = d / 10
+    margin = sc.get("range_margin", d / 10)
     xs = np.append(np.arange(0, d - a.dx / 2, a.dx), d)
     ys = np.arange(-math.floor(margin), math.floor(margin) + 1e-9, 1.0)
     top = float(H.max()) + 4 * hs

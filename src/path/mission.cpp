@@ -27,8 +27,9 @@ void Mission::init(Vec2 start, Vec2 goal, std::optional<double> zs, std::optiona
   goal_ = {goal.x, goal.y, zg ? *zg : t.height(goal.x, goal.y)};
   length_ = std::hypot(goal.x - start.x, goal.y - start.y);
   unit_ = sc.extent() / 150.0;
-  // Δd: the paper leaves it open; a tenth of the mission length (docs/model.md).
-  margin_ = 0.1 * length_;
+  // Δd: the paper leaves it open ("a constant distance"); a tenth of the
+  // mission length unless the scenario gives it (docs/model.md).
+  margin_ = sc.range_margin ? *sc.range_margin : 0.1 * length_;
 
   // Eqs. `y_min`, `y_max`: the band around ST that holds every threat beside the
   // mission segment (rotated x overlapping [0, |ST|]), widened by Δd.

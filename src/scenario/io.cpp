@@ -277,6 +277,11 @@ Scenario scenario_from_json(const json& j, const std::string& origin, const std:
       if (s.safe_height < 0) c.fail("uav.safe_height", fmt::format("{} must not be negative", show(*sh)));
     }
   }
+  if (auto it = j.find("range_margin"); it != j.end()) {
+    const double m = number(c, *it, "range_margin");
+    if (!(m > 0)) c.fail("range_margin", fmt::format("{} must be positive (map units)", show(*it)));
+    s.range_margin = m;
+  }
   if (auto it = j.find("weights"); it != j.end()) {
     if (!it->is_array() || it->size() != 5)
       c.fail("weights", fmt::format("expected 5 numbers w1..w5, got {}", show(*it)));
@@ -477,6 +482,7 @@ json scenario_to_json(const Scenario& s) {
   j["no_fly_zones"] = z;
   j["uav"] = {{"safe_height", s.safe_height}};
   j["weights"] = s.weights;
+  if (s.range_margin) j["range_margin"] = *s.range_margin;
   if (s.spso) {
     const SpsoSettings& sp = *s.spso;
     json th = json::array();

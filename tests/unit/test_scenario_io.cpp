@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evoprog/core/error.hpp"
+#include "evoprog/path/mission.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
 
@@ -77,6 +78,31 @@ TEST(ScenarioIo, MissingFileAndNonFiniteNumbers) {
   j = scenario_to_json(default_scenario());
   j["bounds"]["x"] = {0, "a"};
   EXPECT_THROW(scenario_from_json(j, "mem.json", ""), InputError);
+}
+
+TEST(ScenarioIo, RangeMarginSetsTheMissionRangesDeltaD) {
+  // Unset: Δd is a tenth of the start-goal distance; set: the file's value,
+  // written back; not positive or not a number: an error naming the field.
+  nlohmann::json j = scenario_to_json(default_scenario());
+  EXPECT_FALSE(j.contains("range_margin"));
+  const auto plain = std::make_shared<const Scenario>(scenario_from_json(j, "mem.json", ""));
+  const Mission m0(plain);
+  EXPECT_DOUBLE_EQ(m0.margin(), 0.1 * m0.length());
+  j["range_margin"] = 25.0;
+  const auto wide = std::make_shared<const Scenario>(scenario_from_json(j, "mem.json", ""));
+  const Mission m1(wide);
+  EXPECT_DOUBLE_EQ(m1.margin(), 25.0);
+  EXPECT_LT(m1.y_min(), m0.y_min());
+  EXPECT_EQ(scenario_to_json(*wide).at("range_margin"), 25.0);
+  for (const nlohmann::json& bad : {nlohmann::json(0), nlohmann::json(-3), nlohmann::json("wide")}) {
+    j["range_margin"] = bad;
+    try {
+      scenario_from_json(j, "mem.json", "");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("mem.json: range_margin"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ScenarioIo, WriteReadRoundTripIsAtomic) {

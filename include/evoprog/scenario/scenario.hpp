@@ -69,6 +69,9 @@ struct Scenario {
   std::vector<Site> radars, missiles;
   std::vector<Rect> no_fly_zones;
   double safe_height = 2.0;
+  /// Δd of the mission range (eqs. `y_min`, `y_max`), in map units; unset = a
+  /// tenth of the start-goal distance (docs/model.md).
+  std::optional<double> range_margin;
   Weights weights = kPaperWeights;
   /// Set when the scenario asks for the SPSO cost model instead of the paper's.
   std::optional<SpsoSettings> spso;
