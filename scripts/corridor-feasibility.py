@@ -2,8 +2,8 @@
 """Can a scenario be flown inside EP's path model, and how sharply must it turn?
 
 A dynamic programme over the mission corridor in the rotated frame (docs/model.md:
-x_R from the start to the goal, |y_R| within the mission range Δd = d/10 when the
-map has no threats), with x_R monotone as in the genome of a path. A state is
+x_R from the start to the goal, |y_R| within the mission range Δd when the map has
+no threats: the scenario's range_margin, or d/10), with x_R monotone as in the genome of a path. A state is
 (x_R column, y_R, z); a step of DX along x_R may move y_R by at most DY (the
 steepest heading off the start-goal line, atan(DY/DX)) and z by slopes between
 the glide limit beta (minus a tolerance: the success rule forgives one violation

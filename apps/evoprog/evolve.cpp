@@ -267,7 +267,8 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
                  "The best re-scored genomes that race on --final-race-repeats more fresh seeds; the best over all "
                  "its fresh runs is reported (0 or 1 = no race)")
       ->capture_default_str();
-  sub.add_option("--final-race-repeats", a.final_race_repeats, "Fresh runs of each racer, spread over the missions (at least one per mission)")
+  sub.add_option("--final-race-repeats", a.final_race_repeats,
+                 "Fresh runs of each racer, spread over the missions (at least one per mission)")
       ->capture_default_str();
   sub.add_option("--resample-top", a.resample_top,
                  "Each generation, this many of the best genomes get more runs (0 = never)")
