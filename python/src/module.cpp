@@ -3,6 +3,7 @@
 // (evoprog/api/plan.hpp, the same path as the CLI's `plan`), the Evolutionary
 // Programmer (paper section IV), genomes, and cost models written in Python.
 // docs/library.md, "Python", describes the API.
+#include <fmt/format.h>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "evoprog/api/plan.hpp"
+#include "evoprog/bench/stats.hpp"
 #include "evoprog/core/error.hpp"
 #include "evoprog/core/memory.hpp"
 #include "evoprog/core/rng.hpp"
@@ -848,4 +850,36 @@ PYBIND11_MODULE(evoprog, m) {
         return l;
       },
       "The named planners as (name, genome or None, description).");
+
+  // The benchmark reports' statistics (bench/stats.hpp, docs/bench.md), for
+  // scripts that compare planners outside the suites.
+  auto st =
+      m.def_submodule("stats", "Success rates with Wilson intervals, quartiles, Mann-Whitney U and Fisher tests.");
+  st.def(
+      "wilson",
+      [](int k, int n) {
+        if (n < 0 || k < 0 || k > n)
+          throw py::value_error(fmt::format("wilson: need 0 <= k <= n, got k={} n={}", k, n));
+        const auto w = stats::wilson(k, n);
+        return py::make_tuple(w.p, w.lo, w.hi);
+      },
+      py::arg("k"), py::arg("n"), "k successes of n: (rate, lower, upper) of the Wilson 95 % interval.");
+  st.def(
+      "quartiles",
+      [](std::vector<double> x) {
+        const auto q = stats::quartiles(std::move(x));
+        return py::make_tuple(q.q1, q.median, q.q3);
+      },
+      py::arg("x"), "(q1, median, q3), type 7 interpolation; ValueError for an empty sample.");
+  st.def("mann_whitney_p", &stats::mann_whitney_p, py::arg("a"), py::arg("b"),
+         "Two-sided p of the Mann-Whitney U test (normal approximation, tie and continuity corrections).");
+  st.def(
+      "fisher_exact_p",
+      [](int k1, int n1, int k2, int n2) {
+        if (k1 < 0 || k1 > n1 || k2 < 0 || k2 > n2)
+          throw py::value_error(fmt::format("fisher_exact_p: need 0 <= k <= n, got {}/{} and {}/{}", k1, n1, k2, n2));
+        return stats::fisher_exact_p(k1, n1, k2, n2);
+      },
+      py::arg("k1"), py::arg("n1"), py::arg("k2"), py::arg("n2"),
+      "Two-sided p of Fisher's exact test of k1/n1 against k2/n2.");
 }

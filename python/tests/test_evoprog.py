@@ -5,6 +5,7 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -315,3 +316,38 @@ def test_decode_and_explain():
         cli = subprocess.run([CLI, "genome", "explain", "0x0620850534000000"], check=True, capture_output=True,
                              text=True).stdout
         assert cli == text
+
+
+def test_stats_as_the_reports_compute_them():
+    ep = evoprog
+    rate, lo, hi = ep.stats.wilson(87, 100)
+    assert rate == pytest.approx(0.87)
+    assert 0.79 < lo < 0.80 and 0.92 < hi < 0.93  # Wilson 95 % of 87/100: [0.7924, 0.9221]
+    assert ep.stats.quartiles([1.0, 2.0, 3.0, 4.0]) == pytest.approx((1.75, 2.5, 3.25))
+    assert ep.stats.fisher_exact_p(100, 100, 87, 100) < 0.001
+    assert ep.stats.fisher_exact_p(5, 10, 5, 10) == pytest.approx(1.0)
+    assert ep.stats.mann_whitney_p([1, 2, 3, 4, 5], [6, 7, 8, 9, 10]) < 0.02
+    with pytest.raises(ValueError, match="k=5 n=3"):
+        ep.stats.wilson(5, 3)
+    with pytest.raises(ValueError):
+        ep.stats.quartiles([])
+
+
+def test_peers_full_script_runs_resumes_and_reports(tmp_path):
+    """scripts/peers-full.py: every run in the runs file once, a second call runs nothing, the table has every row."""
+    script = pathlib.Path(__file__).resolve().parents[2] / "scripts" / "peers-full.py"
+    planner = pathlib.Path(__file__).resolve().parents[2] / "examples" / "general-planner.json"
+    runs = tmp_path / "runs.jsonl"
+    cmd = [sys.executable, str(script), "--seeds", "1-3", "--runs-file", str(runs),
+           "--map", "default", "preset:default:1", str(planner), "--peer", "ga", "--peer-seconds", "0"]
+    env = dict(os.environ)
+    first = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
+    lines = [json.loads(x) for x in runs.read_text().splitlines()]
+    assert sorted((r["planner"], r["seed"]) for r in lines) == [("EP", 1), ("EP", 2), ("EP", 3),
+                                                                ("ga", 1), ("ga", 2), ("ga", 3)]
+    assert "| EP | 3 |" in first.stdout and "| ga | 3 |" in first.stdout
+    again = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
+    assert len(runs.read_text().splitlines()) == 6  # resumed: nothing run twice
+    assert again.stdout == first.stdout
+    bad = subprocess.run(cmd[:2] + ["--seeds", "3-1"] + cmd[4:], capture_output=True, text=True, env=env)
+    assert bad.returncode != 0 and "--seeds" in bad.stderr
