@@ -97,7 +97,8 @@ def main():
                         obj = res.objectives
                         r = {"map": label, "planner": name, "seed": s, "success": bool(res.success),
                              "fitness": res.fitness, "threat": obj["radar"] + obj["missile"],
-                             "time_s": res.time_s, "constraints": dict(res.constraints)}
+                             "time_s": res.time_s, "model_time_s": res.model_time_s,
+                             "constraints": dict(res.constraints)}
                         out.write(json.dumps(r) + "\n")
                         out.flush()
                         runs.append(r)
