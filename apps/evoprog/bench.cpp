@@ -103,7 +103,9 @@ BenchCommand add_bench(CLI::App& app) {
     sub->add_option("--seed", a.seed, "Master seed; every run's seed derives from it")->capture_default_str();
     sub->add_option("--threads", a.threads, "Threads (0 = all cores)")->capture_default_str();
     sub->add_option("-o,--output", a.output, "Folder of the reports (one sub-folder per suite)")->capture_default_str();
-    sub->add_option("--planner", a.planners, "Compare only these registry planners (may be repeated; EP is always in)");
+    sub->add_option("--planner", a.planners,
+                    "Compare only these planners: registry names or planner files (FILE.json, e.g. evoprog "
+                    "tune's), a row named by the file's stem (may be repeated; EP is always in)");
     sub->add_option("--data", a.data,
                     "The folder that holds paper/ (default: $EVOPROG_DATA or the repository's data/)");
     sub->add_flag("--quick", a.quick,

@@ -233,6 +233,29 @@ Row ep_row(const Evolved& e) {
   return r;
 }
 
+/// A planner file given as a row (`--planner FILE.json`, e.g. `evoprog tune`'s
+/// or another evolution's): named by the file's stem; native as `plan
+/// --planner-file` runs it (its evolved run limit and clock), uniform as EP's.
+Row file_row(const std::string& path) {
+  PlannerChoice choice;
+  choice.planner_file = path;
+  const ResolvedPlanner rp = resolve_planner(choice);  // InputError naming the file
+  const PlannerFile pf = load_planner_file(path);
+  Row r;
+  r.name = fs::path(path).stem().string();
+  r.native = rp.planner;
+  r.uniform = std::make_shared<const GenomePlanner>(r.name, uniform_spec(decode(pf.genome)));
+  r.uniform_budget.ending = EndingOverride{EndKind::Generations, 100, 0};
+  return r;
+}
+
+bool is_planner_file(const std::string& name) { return name.size() > 5 && name.ends_with(".json"); }
+
+/// A row of `--planner NAME`: a registry planner or a planner file.
+Row planner_row(const std::string& name) {
+  return is_planner_file(name) ? file_row(name) : registry_row(find_planner(name));
+}
+
 /// Evolved planners by scenario, shared between the suites of one `bench all`
 /// (the missions suite flies the density suite's planners, as the paper).
 using EvolvedCache = std::map<std::string, Evolved>;
@@ -439,7 +462,12 @@ class SuiteRun {
     t0_ = std::chrono::steady_clock::now();
     folder_ = (fs::path(opt_.output_dir) / suite_).string();
     fs::create_directories(folder_);
-    for (const auto& name : opt_.planners) find_planner(name);  // unknown names fail before any work
+    // Unknown names and unreadable planner files fail before any work.
+    if (opt_.planners.empty()) {
+      for (const auto& np : named_planners()) rows_.push_back(registry_row(np));
+    } else {
+      for (const auto& n : opt_.planners) rows_.push_back(planner_row(n));
+    }
   }
 
   SuiteResult run() {
@@ -469,12 +497,7 @@ class SuiteRun {
   }
 
   std::vector<Row> rows(const Evolved& ep) const {
-    std::vector<Row> out;
-    if (opt_.planners.empty()) {
-      for (const auto& np : named_planners()) out.push_back(registry_row(np));
-    } else {
-      for (const auto& n : opt_.planners) out.push_back(registry_row(find_planner(n)));
-    }
+    std::vector<Row> out = rows_;
     out.push_back(ep_row(ep));
     return out;
   }
@@ -670,7 +693,8 @@ class SuiteRun {
       const Evolved& e = evolved_cache().at(sc.name);
       p = ep_row(e).native;
     } else {
-      p = make_path_planner(find_planner(name));
+      const auto it = std::find_if(rows_.begin(), rows_.end(), [&](const Row& r) { return r.name == name; });
+      p = it != rows_.end() ? it->native : make_path_planner(find_planner(name));
     }
     return p->plan(cost, plan_run_seed(rec.seed), {}).waypoints;
   }
@@ -883,6 +907,7 @@ class SuiteRun {
   std::string suite_;
   SuiteOptions opt_;
   EvolvedCache& cache_;
+  std::vector<Row> rows_;  ///< the --planner rows (every registry planner when none is given), EP aside
   std::string folder_;
   std::chrono::steady_clock::time_point t0_;
   std::vector<RunRecord> runs_;

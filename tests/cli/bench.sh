@@ -12,7 +12,21 @@ check_fails "unknown planner" "$ep bench density --planner nope --output $tmp/x"
 check_fails "no runs" "$ep bench terrain --runs 0 --output $tmp/x" "at least one run"
 check_fails "bad budget" "$ep bench terrain --budget 1parsec --output $tmp/x" "--budget"
 check_fails "missing maps" "$ep bench terrain --data $tmp/none --output $tmp/x" "not found"
+check_fails "missing planner file" "$ep bench terrain --planner $tmp/none.json --output $tmp/x" "none.json"
 [ ! -e "$tmp/x/terrain/report.md" ] || { echo "FAIL a refused run wrote a report"; fail=1; }
+# A planner file as a row (e.g. evoprog tune's), named by its stem, in every mode.
+cp "$(dirname "$0")/../../examples/general-planner.json" "$tmp/tuned.json"
+check "planner file row" "$ep bench terrain --quick --runs 1 --anytime-runs 1 --budget 1s --planner $tmp/tuned.json --threads 2 --output $tmp/f -q"
+python3 - "$tmp/f/terrain/runs.csv" <<'PY' || fail=1
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+per = {}
+for r in rows: per[(r["scenario"], r["planner"], r["mode"])] = per.get((r["scenario"], r["planner"], r["mode"]), 0) + 1
+planners = {p for _, p, _ in per}
+modes = {m for _, p, m in per if p == "tuned"}
+if planners != {"tuned", "EP"} or modes != {"native", "uniform", "equal-time", "anytime"}:
+    print("FAIL planner file row:", planners, modes); sys.exit(1)
+PY
 # Every suite, tiny: one run per budget, one anytime run per limit, 1 s of evolution, GA and EP only.
 check "bench all" "$ep bench all --quick --runs 1 --anytime-runs 1 --budget 1s --planner ga --threads 2 --view --output $tmp/b -q"
 python3 - "$tmp/b" <<'PY' || fail=1

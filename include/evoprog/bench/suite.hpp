@@ -31,7 +31,7 @@ struct SuiteOptions {
   int threads = 0;                    ///< 0: all cores
   std::string output_dir;             ///< one folder per suite is made in it
   std::string data_dir;               ///< the folder holding paper/ (the repository's data/)
-  std::vector<std::string> planners;  ///< registry planners to compare (empty: every one)
+  std::vector<std::string> planners;  ///< registry names or planner files (.json) (empty: every registry planner)
   std::vector<double> anytime_s{0.005, 0.01, 0.02, 0.05, 0.1, 0.2};  ///< the anytime limits
   std::string command;                                               ///< the command line, written into the report
   bool quick = false;                                                ///< marks the report as a quick run
