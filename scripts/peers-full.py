@@ -70,13 +70,23 @@ def main():
     runs = []
     if os.path.exists(args.runs_file):
         with open(args.runs_file) as fh:
-            for k, line in enumerate(fh, 1):
-                try:
-                    r = json.loads(line)
-                except json.JSONDecodeError as e:
-                    sys.exit(f"{args.runs_file}:{k}: not a JSON line ({e})")
-                runs.append(r)
-                done.add((r["map"], r["planner"], r["seed"]))
+            text = fh.read()
+        lines = text.split("\n")
+        if lines and lines[-1] and not args.report_only:
+            # A run cut off while it was written (the process was killed): dropped, and run again.
+            print(f"{args.runs_file}: dropping an unfinished last line ({len(lines[-1])} characters)", file=sys.stderr)
+            with open(args.runs_file, "w") as fh:
+                fh.write(text[: len(text) - len(lines[-1])])
+            lines[-1] = ""
+        for k, line in enumerate(lines, 1):
+            if not line:
+                continue
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError as e:
+                sys.exit(f"{args.runs_file}:{k}: not a JSON line ({e})")
+            runs.append(r)
+            done.add((r["map"], r["planner"], r["seed"]))
 
     if not args.report_only:
         rows = [("EP", None)] + [(p, p) for p in args.peer]

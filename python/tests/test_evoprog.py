@@ -349,5 +349,11 @@ def test_peers_full_script_runs_resumes_and_reports(tmp_path):
     again = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
     assert len(runs.read_text().splitlines()) == 6  # resumed: nothing run twice
     assert again.stdout == first.stdout
+    # A run cut off mid-line (the process killed while writing) is dropped and run again.
+    kept = runs.read_text().splitlines()
+    runs.write_text("\n".join(kept[:-1]) + "\n" + kept[-1][:20])
+    cut = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True)
+    assert "unfinished last line" in cut.stderr
+    assert len(runs.read_text().splitlines()) == 6 and runs.read_text().endswith("\n")
     bad = subprocess.run(cmd[:2] + ["--seeds", "3-1"] + cmd[4:], capture_output=True, text=True, env=env)
     assert bad.returncode != 0 and "--seeds" in bad.stderr
