@@ -59,3 +59,4 @@ set_tests_properties(lint.layers PROPERTIES LABELS lint)
 # default tier with any compiler; the libFuzzer targets need clang and
 # -DEVOPROG_FUZZ=ON, and run under the fuzz label for a bounded time.
 add_subdirectory(fuzz)
+add_subdirectory(codepaths)

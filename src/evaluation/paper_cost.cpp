@@ -109,8 +109,9 @@ EVOPROG_VECTOR_CLONES void segment_pass(const double* __restrict X, const double
   }
 }
 
-/// Per interior waypoint: the turning angle between the heading and the
-/// direction to the goal (eq. `turning_angle`); 0 where either is degenerate.
+/// Per interior waypoint: the turning angle between the heading a and the
+/// direction to the goal b (eq. `turning_angle`), as atan2(|a × b|, a · b):
+/// no square root, one division; 0 where either is degenerate.
 EVOPROG_VECTOR_CLONES void turning_pass(const double* __restrict X, const double* __restrict Y, int m, double tiny,
                                         double* __restrict tv) {
   const double gx = X[m - 1], gy = Y[m - 1];
@@ -118,22 +119,80 @@ EVOPROG_VECTOR_CLONES void turning_pass(const double* __restrict X, const double
   for (int i = 1; i < m - 1; ++i) {
     const double ax = X[i] - X[i - 1], ay = Y[i] - Y[i - 1];
     const double bx = gx - X[i], by = gy - Y[i];
-    const double den2 = (ax * ax + ay * ay) * (bx * bx + by * by);
-    const double ok = den2 > eps ? 1.0 : 0.0;
-    const double c = (ax * bx + ay * by) / std::sqrt(den2 + eps);
-    const double ac = std::min(std::abs(c), 1.0);
-    // acos by Abramowitz & Stegun 4.4.46, branch-free so that the loop vectorises.
-    const double p =
-        ((((((-0.0012624911 * ac + 0.0066700901) * ac - 0.0170881256) * ac + 0.0308918810) * ac - 0.0501743046) * ac +
-          0.0889789874) *
-             ac -
-         0.2145988016) *
-            ac +
-        1.5707963050;
-    const double r = std::sqrt(1.0 - ac) * p;
-    const double neg = c < 0 ? 1.0 : 0.0;
-    tv[i] = ok * (r + neg * (std::numbers::pi - 2.0 * r));
+    const double dot = ax * bx + ay * by, cross = std::abs(ax * by - ay * bx), adot = std::abs(dot);
+    // |a|²|b|² = dot² + cross²: the same test of degeneracy as the norms'.
+    const double ok = dot * dot + cross * cross > eps ? 1.0 : 0.0;
+    const double lo = std::min(cross, adot), hi = std::max(cross, adot);
+    const double t = lo / (hi > 0 ? hi : 1.0), s = t * t;
+    // atan(t) on [0, 1] as t·P(t²), P of degree 9 fitted to the minimax error
+    // (≤ 9·10⁻¹⁰ rad; scripts/fit-atan.py), branch-free so that the loop vectorises.
+    const double p = ((((((((-0.0015093030059131624 * s + 0.009567339658736948) * s - 0.02849077530625476) * s +
+                           0.05502810076102567) *
+                              s -
+                          0.08213761725054662) *
+                             s +
+                         0.10878009962751982) *
+                            s -
+                        0.14247222693255057) *
+                           s +
+                       0.19996436816340377) *
+                          s -
+                      0.3333318037723456) *
+                         s +
+                     0.999999980560421;
+    double r = t * p;
+    r = cross > adot ? 0.5 * std::numbers::pi - r : r;
+    r = dot < 0 ? std::numbers::pi - r : r;
+    tv[i] = ok * r;
   }
+}
+
+/// The sums and maxima of one path. Each runs in four lanes (lane l takes the
+/// terms k ≡ l mod 4 in path order, the remainder goes to lane 0) that are
+/// combined in a fixed order at the end: the same bits on every code path, and
+/// the loop vectorises where one chain of additions would not.
+struct PathSums {
+  double total, turning, altitude, climb, glide;
+};
+
+EVOPROG_VECTOR_CLONES PathSums path_sums(const double* __restrict seg, const double* __restrict tv,
+                                         const double* __restrict cv, const double* __restrict gv,
+                                         const double* __restrict Z, const double* __restrict G, int m,
+                                         double* __restrict C) {
+  for (int k = 0; k < m; ++k) C[k] = Z[k] - G[k];
+  // Segments k = 0..m-2: length, climb and glide; the turning at waypoint k (tv[0] = 0);
+  // waypoints k = 1..m-1: flight altitude (eq. `flight_altitude`).
+  const int n = m - 1;
+  double t[4] = {0, 0, 0, 0}, u[4] = {0, 0, 0, 0}, a[4] = {0, 0, 0, 0}, c[4] = {0, 0, 0, 0}, g[4] = {0, 0, 0, 0};
+  int k = 0;
+  for (; k + 4 <= n; k += 4)
+    for (int l = 0; l < 4; ++l) {
+      t[l] += seg[k + l];
+      u[l] += tv[k + l];
+      a[l] += std::max(0.0, C[k + l + 1]);
+      c[l] = std::max(c[l], cv[k + l]);
+      g[l] = std::max(g[l], gv[k + l]);
+    }
+  for (; k < n; ++k) {
+    t[0] += seg[k];
+    u[0] += tv[k];
+    a[0] += std::max(0.0, C[k + 1]);
+    c[0] = std::max(c[0], cv[k]);
+    g[0] = std::max(g[0], gv[k]);
+  }
+  return {(t[0] + t[1]) + (t[2] + t[3]), (u[0] + u[1]) + (u[2] + u[3]), (a[0] + a[1]) + (a[2] + a[3]),
+          std::max(std::max(c[0], c[1]), std::max(c[2], c[3])), std::max(std::max(g[0], g[1]), std::max(g[2], g[3]))};
+}
+
+/// The largest of `req - C[k]` over k in [k0, k1), in four lanes (max is exact in
+/// any order: NaN is skipped as in one lane, and the caller clamps -0 to 0).
+EVOPROG_VECTOR_CLONES double max_shortfall(const double* __restrict C, int k0, int k1, double req, double init) {
+  double lane[4] = {init, init, init, init};
+  int k = k0;
+  for (; k + 4 <= k1; k += 4)
+    for (int l = 0; l < 4; ++l) lane[l] = std::max(lane[l], req - C[k + l]);
+  for (; k < k1; ++k) lane[0] = std::max(lane[0], req - C[k]);
+  return std::max(std::max(lane[0], lane[1]), std::max(lane[2], lane[3]));
 }
 
 /// Scratch arrays of one evaluation, on the stack up to 1024 waypoints.
@@ -187,43 +246,37 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   // The ground under every waypoint, in one vectorised pass.
   terrain.heights_at(X, Y, m, G);
 
-  // One serial pass for every sum, each in path order as the equations write
-  // it (so the same bits as one loop per sum), the chains side by side: path
-  // length with its prefix S (the along-path distance of each waypoint), turning
-  // (tv[0] = 0 adds nothing), flight altitude (eq. `flight_altitude`, waypoints
-  // 2..m), and the largest climb and glide violations.
-  double* __restrict S = sp.along;
+  // Path length (eq. `length`), turning (eq. `turning_angle`), flight altitude
+  // (eq. `flight_altitude`, waypoints 2..m) and the largest climb and glide
+  // violations; C[k] = z_k - G(x_k, y_k), the clearance.
+  double* __restrict C = sp.along;
   tv[0] = 0.0;
-  double total = 0, climb = 0, glide = 0, turning = 0, altitude = 0;
-  for (int k = 0; k < m - 1; ++k) {
-    S[k] = total;
-    total += seg[k];
-    turning += tv[k];
-    altitude += k > 0 ? std::max(0.0, Z[k] - G[k]) : 0.0;
-    climb = std::max(climb, cv[k]);
-    glide = std::max(glide, gv[k]);
-  }
-  S[m - 1] = total;
-  altitude += m > 1 ? std::max(0.0, Z[m - 1] - G[m - 1]) : 0.0;
+  const PathSums sum = path_sums(seg, tv, cv, gv, Z, G, m, C);
+  const double total = sum.total, turning = sum.turning, climb = sum.climb, glide = sum.glide;
+  const double altitude = sum.altitude;
 
   // g3 with take-off and landing: the required clearance rises from 0 at the
   // start to H over the take-off length and falls back to 0 over the landing
-  // length (docs/model.md, "Take-off and landing").
+  // length (docs/model.md, "Take-off and landing"). Only the waypoints within
+  // those lengths of either end need their distance along the path; every
+  // other one must clear H.
   const double inv_to = H / std::max(takeoff_length(total), tiny);
   const double inv_ld = H / std::max(landing_length(total), tiny);
-  // The largest shortfall, over four lanes: max is exact in any order (NaN
-  // skipped and -0 taken as 0 by the clamp below, as in one lane), so the lanes
-  // give the same bits and the loop vectorises.
-  auto shortfall = [&](int k) {
-    const double req = std::min(H, std::min(S[k] * inv_to, (total - S[k]) * inv_ld));
-    return std::max(req, 0.0) - (Z[k] - G[k]);
-  };
-  double lane[4] = {-1e300, -1e300, -1e300, -1e300};
-  int k4 = 0;
-  for (; k4 + 4 <= m; k4 += 4)
-    for (int l = 0; l < 4; ++l) lane[l] = std::max(lane[l], shortfall(k4 + l));
-  for (; k4 < m; ++k4) lane[0] = std::max(lane[0], shortfall(k4));
-  const double min_height = std::max(std::max(lane[0], lane[1]), std::max(lane[2], lane[3]));
+  double min_height = -1e300;
+  int ks = 0;  // from the start: the take-off
+  for (double along = 0;; along += seg[ks++]) {
+    const double req = std::min(H, std::min(along * inv_to, (total - along) * inv_ld));
+    min_height = std::max(min_height, std::max(req, 0.0) - C[ks]);
+    if (along * inv_to >= H || ks == m - 1) break;
+  }
+  int ke = m - 1;  // from the goal: the landing
+  for (double back = 0; ke > ks; back += seg[--ke]) {
+    const double req = std::min(H, std::min(back * inv_ld, (total - back) * inv_to));
+    min_height = std::max(min_height, std::max(req, 0.0) - C[ke]);
+    if (back * inv_ld >= H) break;
+  }
+  // The waypoints strictly between must clear H.
+  if (ke - ks > 1) min_height = max_shortfall(C, ks + 1, ke, H, min_height);
   const double ddx = X[m - 1] - X[0], ddy = Y[m - 1] - Y[0], ddz = Z[m - 1] - Z[0];
   out.f.length = total / std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
   out.f.altitude = altitude / m;

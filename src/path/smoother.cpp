@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "../core/vector_clones.hpp"
 #include "evoprog/core/error.hpp"
 
 namespace evoprog {
@@ -46,40 +47,53 @@ void pin_endpoints(const Path3& points, Path3& out) {
   out.z[m - 1] = points.z[n - 1];
 }
 
+// out = W * points with W stored column by column (wt[i * m + j], the weight of
+// point i in waypoint j): for each input point one contiguous axpy over all
+// waypoints. It vectorises without reassociating any sum: every waypoint is
+// w_0 p_0 + w_1 p_1 + ... in that order, the same bits on every code path.
+// (Register-blocking over waypoints measured slower with SSE2.)
+EVOPROG_VECTOR_CLONES void linear_map(const double* __restrict wt, int n, int m, const double* __restrict px,
+                                      const double* __restrict py, const double* __restrict pz, double* __restrict ox,
+                                      double* __restrict oy, double* __restrict oz) {
+  for (int j = 0; j < m; ++j) {
+    ox[j] = wt[j] * px[0];
+    oy[j] = wt[j] * py[0];
+    oz[j] = wt[j] * pz[0];
+  }
+  for (int i = 1; i < n; ++i) {
+    const double* __restrict w = wt + static_cast<std::ptrdiff_t>(i) * m;
+    const double x = px[i], y = py[i], z = pz[i];
+    for (int j = 0; j < m; ++j) {
+      ox[j] += w[j] * x;
+      oy[j] += w[j] * y;
+      oz[j] += w[j] * z;
+    }
+  }
+}
+
+// The cubic B-spline's waypoints: four basis weights per waypoint, from the
+// control point first[j] on, summed in that order.
+EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict first, const std::array<double, 4>* __restrict w, int m,
+                                        const double* __restrict px, const double* __restrict py,
+                                        const double* __restrict pz, double* __restrict ox, double* __restrict oy,
+                                        double* __restrict oz) {
+  for (int j = 0; j < m; ++j) {
+    const int f = first[j];
+    const double w0 = w[j][0], w1 = w[j][1], w2 = w[j][2], w3 = w[j][3];
+    ox[j] = w0 * px[f] + w1 * px[f + 1] + w2 * px[f + 2] + w3 * px[f + 3];
+    oy[j] = w0 * py[f] + w1 * py[f + 1] + w2 * py[f + 2] + w3 * py[f + 3];
+    oz[j] = w0 * pz[f] + w1 * pz[f + 1] + w2 * pz[f + 2] + w3 * pz[f + 3];
+  }
+}
+
 // A smoother that is a fixed linear map out = W * points (Bezier, RTS).
 class LinearSmoother : public Smoother {
  public:
   void smooth(const Path3& points, Path3& out) const final {
     check_input(*this, points, out);
-    const auto n = static_cast<std::size_t>(n_);
-    const auto m = static_cast<std::size_t>(m_);
-    out.resize(m);
-    double* __restrict ox = out.x.data();
-    double* __restrict oy = out.y.data();
-    double* __restrict oz = out.z.data();
-    // Column-oriented accumulation: for each input point, one contiguous axpy
-    // over all waypoints (the weights of one input point are contiguous, see
-    // wt_). It vectorizes without reassociating any sum: every waypoint is
-    // w_0 p_0 + w_1 p_1 + ... in that order, bit-identical at any -O level.
-    // (Register-blocking over waypoints measured slower with SSE2.)
-    {
-      const double* __restrict w = wt_.data();
-      const double px = points.x[0], py = points.y[0], pz = points.z[0];
-      for (std::size_t j = 0; j < m; ++j) {
-        ox[j] = w[j] * px;
-        oy[j] = w[j] * py;
-        oz[j] = w[j] * pz;
-      }
-    }
-    for (std::size_t i = 1; i < n; ++i) {
-      const double* __restrict w = wt_.data() + i * m;
-      const double px = points.x[i], py = points.y[i], pz = points.z[i];
-      for (std::size_t j = 0; j < m; ++j) {
-        ox[j] += w[j] * px;
-        oy[j] += w[j] * py;
-        oz[j] += w[j] * pz;
-      }
-    }
+    out.resize(static_cast<std::size_t>(m_));
+    linear_map(wt_.data(), n_, m_, points.x.data(), points.y.data(), points.z.data(), out.x.data(), out.y.data(),
+               out.z.data());
     pin_endpoints(points, out);
   }
 
@@ -170,13 +184,7 @@ class BSplineSmoother final : public Smoother {
     const double* __restrict py = points.y.data();
     const double* __restrict pz = points.z.data();
     if (width_ == 4) {
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::size_t f = static_cast<std::size_t>(first_[j]);
-        const std::array<double, 4>& w = w_[j];
-        out.x[j] = w[0] * px[f] + w[1] * px[f + 1] + w[2] * px[f + 2] + w[3] * px[f + 3];
-        out.y[j] = w[0] * py[f] + w[1] * py[f + 1] + w[2] * py[f + 2] + w[3] * py[f + 3];
-        out.z[j] = w[0] * pz[f] + w[1] * pz[f + 1] + w[2] * pz[f + 2] + w[3] * pz[f + 3];
-      }
+      bspline4_map(first_.data(), w_.data(), m_, px, py, pz, out.x.data(), out.y.data(), out.z.data());
     } else {
       for (std::size_t j = 0; j < m; ++j) {
         const std::size_t f = static_cast<std::size_t>(first_[j]);

@@ -92,14 +92,43 @@ TEST(PaperCost, StraightPathOverFlatGround) {
   Evaluation e;
   cost.evaluate(line({0, 0, 5}, {100, 70, 5}, 16), w, e);
   EXPECT_NEAR(e.f.length, 1.0, 1e-12);
-  // acos near 1 turns rounding (1e-16) into about 1e-8 rad per waypoint.
-  EXPECT_NEAR(e.f.turning, 0.0, 1e-6);
+  // atan2(|a x b|, a . b) of parallel vectors: 0 up to rounding.
+  EXPECT_NEAR(e.f.turning, 0.0, 1e-12);
   EXPECT_NEAR(e.f.altitude, 5.0 * 69 / 70, 1e-12);  // eq. flight_altitude: sum over i = 2..m of 5/m
   EXPECT_EQ(e.f.radar, 0.0);
   EXPECT_EQ(e.f.missile, 0.0);
   EXPECT_EQ(e.g.total(), 0.0);
   EXPECT_TRUE(e.success);
   EXPECT_NEAR(e.fitness, 0.2 * 1.0 + 0.1 * e.f.altitude + 0.1 * e.f.turning, 1e-12);
+}
+
+TEST(PaperCost, TurningAngleIsTheAngleToTheGoal) {
+  // Eq. `turning_angle` at one interior waypoint w_2 = (50, 0): heading from
+  // w_1 = (50 - cos a, -sin a)·d, goal (100, 0). The angle is a, over the whole
+  // half-turn (and more than 0 and less than π on the way), to 1e-9 rad.
+  auto s = grid_scenario(flat);
+  auto ms = std::make_shared<const Mission>(s);
+  PaperCost cost(ms);
+  for (double a : {0.0, 1e-6, 0.3, std::numbers::pi / 4, 1.0, std::numbers::pi / 2, 2.0, 3.0, std::numbers::pi - 1e-6,
+                   std::numbers::pi}) {
+    for (double sign : {1.0, -1.0}) {
+      Path3 w(3);
+      w.set(0, {50 - 7 * std::cos(a), -7 * sign * std::sin(a), 5});
+      w.set(1, {50, 0, 5});
+      w.set(2, {100, 0, 5});
+      Evaluation e;
+      cost.evaluate(w, w, e);
+      EXPECT_NEAR(e.f.turning, a, 1e-9) << "a = " << a << ", sign " << sign;
+    }
+  }
+  // Degenerate: a zero-length heading turns by 0.
+  Path3 w(3);
+  w.set(0, {50, 0, 5});
+  w.set(1, {50, 0, 5});
+  w.set(2, {100, 0, 5});
+  Evaluation e;
+  cost.evaluate(w, w, e);
+  EXPECT_EQ(e.f.turning, 0.0);
 }
 
 TEST(PaperCost, NoFlyZoneCountsTheWaypointsInside) {
