@@ -218,7 +218,7 @@ double PaperCost::reference_evaluation_s(int m) const {
   const Scenario& sc = mission_->scenario();
   const double sites = static_cast<double>(sc.radars.size() + sc.missiles.size());
   const double zones = static_cast<double>(sc.no_fly_zones.size());
-  return (13.4e-9 + 0.6e-9 * sites + 0.35e-9 * zones) * m;
+  return (6.8e-9 + 0.37e-9 * sites + 0.15e-9 * zones) * m;
 }
 
 void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) const {

@@ -496,9 +496,9 @@ double reference_smooth_s(SmootherKind kind, int num_points, int m) {
   switch (kind) {
     case SmootherKind::Bezier:
     case SmootherKind::Rts:
-      return 0.52e-9 * n * w;
+      return 0.22e-9 * n * w;
     case SmootherKind::BSpline:
-      return 3.8e-9 * w;
+      return 3.1e-9 * w;
     case SmootherKind::TangentCircle:
       return 20e-9 * w;
     case SmootherKind::Polyline:

@@ -29,7 +29,7 @@ TEST(ModelTime, AnEvaluationCostsItsSmootherAndCostModel) {
       2e-9 * L.n + reference_smooth_s(SmootherKind::BSpline, L.n + 2, L.m) + cost->reference_evaluation_s(L.m));
   // The Bezier curve applies a dense m × N matrix: dearer than the B-spline's
   // four terms per waypoint, and more so the more control points.
-  EXPECT_GT(bezier.reference_evaluation_s(), 2 * bspline.reference_evaluation_s());
+  EXPECT_GT(bezier.reference_evaluation_s(), 1.5 * bspline.reference_evaluation_s());
   const Problem small_bezier(cost, 10, SmootherKind::Bezier), small_bspline(cost, 10, SmootherKind::BSpline);
   EXPECT_LT(small_bezier.reference_evaluation_s() / small_bspline.reference_evaluation_s(),
             bezier.reference_evaluation_s() / bspline.reference_evaluation_s());
@@ -43,7 +43,7 @@ TEST(ModelTime, ThreatsCostTime) {
   open.no_fly_zones.clear();
   const auto with = cost_of(default_scenario()), without = cost_of(open);
   EXPECT_GT(with->reference_evaluation_s(70), without->reference_evaluation_s(70));
-  EXPECT_DOUBLE_EQ(without->reference_evaluation_s(70), 70 * 13.4e-9);
+  EXPECT_DOUBLE_EQ(without->reference_evaluation_s(70), 70 * 6.8e-9);
 }
 
 TEST(ModelTime, ARunLimitHoldsOnTheRunsClock) {

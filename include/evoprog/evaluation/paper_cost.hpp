@@ -45,8 +45,9 @@ class PaperCost final : public CostModel {
   std::string_view name() const override { return "paper"; }
   void evaluate(const Path3& control, const Path3& waypoints, Evaluation& out) const override;
   const Mission& mission() const override { return *mission_; }
-  /// 13.4 ns per waypoint, plus 0.6 ns per radar or missile site and 0.35 ns
-  /// per no-fly zone (measured on Cases 1-4 and the paper's maps, docs/speed.md).
+  /// 6.8 ns per waypoint, plus 0.37 ns per radar or missile site and 0.15 ns
+  /// per no-fly zone (fitted to 24 maps: the presets and the paper's maps,
+  /// docs/speed.md "The model after the faster evaluation").
   double reference_evaluation_s(int m) const override;
   /// Height of each radar's antenna above the ground (the UAV's safe height).
   double antenna_height() const { return antenna_h_; }

@@ -41,9 +41,9 @@ enum class ClockKind { Wall, Model };
 /// generation (operators, sort, replacement), a gene drawn by
 /// heuristic_individual, a gene of an antibody distance between two
 /// individuals, a forbid-clones comparison of two individuals.
-inline constexpr double kModelSecondsPerIndividual = 1.6e-6;
-inline constexpr double kModelSecondsPerHeuristicGene = 34e-9;
-inline constexpr double kModelSecondsPerPairGene = 1.4e-9;
+inline constexpr double kModelSecondsPerIndividual = 2.5e-6;
+inline constexpr double kModelSecondsPerHeuristicGene = 32e-9;
+inline constexpr double kModelSecondsPerPairGene = 1.6e-9;
 inline constexpr double kModelSecondsPerClonePair = 16e-9;
 
 /// The work of a run that model time counts beyond its evaluations.

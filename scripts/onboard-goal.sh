@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The goal of issue 10 on Cases 1-4 and the paper's ten maps: for each map,
+# `evolve --budget 60s --expected-time 4ms --threads 2` (the issue's command),
+# then `bench latency --runs 100` of the evolved planner, plain and with
+# `--deadline 19ms`. Writes OUT/MAP.json (planner files), OUT/MAP.latency.txt,
+# and prints one table row per map (docs/speed.md). About 16 minutes on 2 cores.
+#   scripts/onboard-goal.sh build/bin/evoprog OUT [MAP...]   (MAP: case1..case4 or a paper map name)
+set -euo pipefail
+ep=$1 out=$2
+shift 2
+root=$(cd "$(dirname "$0")/.." && pwd)
+maps=("$@")
+[ ${#maps[@]} -gt 0 ] || maps=(case1 case2 case3 case4 density-sparse density-moderate density-more density-dense
+  random-1 random-2 terrain-1 terrain-2 terrain-3 terrain-4)
+mkdir -p "$out"
+echo "| map | genome | wall p50 / p99 (ms) | model p99 (ms) | wall/model | SR | with --deadline 19ms: wall p99, SR |"
+echo "|---|---|---|---|---|---|---|"
+for m in "${maps[@]}"; do
+  case $m in
+    case*) scn=(--preset "$m") ;;
+    *) scn=("$root/data/paper/$m.json") ;;
+  esac
+  "$ep" evolve "${scn[@]}" --budget 60s --expected-time 4ms --threads 2 -q -o "$out/$m.json" > "$out/$m.evolve.txt"
+  "$ep" bench latency "${scn[@]}" --planner-file "$out/$m.json" --runs 100 > "$out/$m.latency.txt"
+  "$ep" bench latency "${scn[@]}" --planner-file "$out/$m.json" --runs 100 --deadline 19ms > "$out/$m.deadline.txt"
+  python3 - "$m" "$out/$m.latency.txt" "$out/$m.deadline.txt" <<'PY'
+import re, sys
+def read(path):
+    t = open(path).read()
+    wall = re.search(r"^wall\s+p50 ([\d.]+) ms\s+p90 [\d.]+ ms\s+p99 ([\d.]+) ms", t, re.M)
+    model = re.search(r"^model\s+p50 [\d.]+ ms\s+p90 [\d.]+ ms\s+p99 ([\d.]+) ms", t, re.M)
+    ratio = re.search(r"^wall/model ([\d.]+)", t, re.M)
+    sr = re.search(r"^success\s+([\d.]+) %", t, re.M)
+    genome = re.search(r"genome (0x[0-9a-f]+)", t)
+    return genome.group(1), float(wall.group(1)), float(wall.group(2)), float(model.group(1)), float(ratio.group(1)), float(sr.group(1))
+g, p50, p99, mp99, r, sr = read(sys.argv[2])
+_, _, dp99, _, _, dsr = read(sys.argv[3])
+print(f"| {sys.argv[1]} | `{g}` | {p50:.1f} / {p99:.1f} | {mp99:.2f} | {r:.2f} | {sr:.0f} % | {dp99:.1f} ms, {dsr:.0f} % |")
+PY
+done
