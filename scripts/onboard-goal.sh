@@ -5,6 +5,7 @@
 # `--deadline 19ms`. Writes OUT/MAP.json (planner files), OUT/MAP.latency.txt,
 # and prints one table row per map (docs/speed.md). About 16 minutes on 2 cores.
 #   scripts/onboard-goal.sh build/bin/evoprog OUT [MAP...]   (MAP: case1..case4 or a paper map name)
+# E_T=3.5ms (environment) evolves for another expected time than the issue's 4 ms.
 set -euo pipefail
 ep=$1 out=$2
 shift 2
@@ -20,7 +21,7 @@ for m in "${maps[@]}"; do
     case*) scn=(--preset "$m") ;;
     *) scn=("$root/data/paper/$m.json") ;;
   esac
-  "$ep" evolve "${scn[@]}" --budget 60s --expected-time 4ms --threads 2 -q -o "$out/$m.json" > "$out/$m.evolve.txt"
+  "$ep" evolve "${scn[@]}" --budget 60s --expected-time "${E_T:-4ms}" --threads 2 -q -o "$out/$m.json" > "$out/$m.evolve.txt"
   "$ep" bench latency "${scn[@]}" --planner-file "$out/$m.json" --runs 100 > "$out/$m.latency.txt"
   "$ep" bench latency "${scn[@]}" --planner-file "$out/$m.json" --runs 100 --deadline 19ms > "$out/$m.deadline.txt"
   python3 - "$m" "$out/$m.latency.txt" "$out/$m.deadline.txt" <<'PY'
