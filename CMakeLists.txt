@@ -25,6 +25,12 @@ target_compile_options(evoprog_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(EVOPROG_WERROR)
   target_compile_options(evoprog_warnings INTERFACE -Werror)
 endif()
+# The library's floating-point options: the hot loops vectorise only without
+# errno from sqrt and without FP traps (evoprog reads neither); no contraction
+# into FMA, so that the same seed gives the same numbers on every machine,
+# whichever code path the CPU runs (src/core/vector_clones.hpp, tests/codepaths).
+add_library(evoprog_fp INTERFACE)
+target_compile_options(evoprog_fp INTERFACE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(EVOPROG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -15,16 +15,13 @@ target_include_directories(evoprog PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR
 target_compile_definitions(evoprog PUBLIC EVOPROG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(evoprog
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE $<BUILD_INTERFACE:evoprog_warnings> fmt::fmt GDAL::GDAL PkgConfig::CAIRO TBB::tbb)
-# The hot loops vectorise only without errno from sqrt and without FP traps
-# (evoprog reads neither). No contraction into FMA: the same seed must give the
-# same numbers on every machine, whichever code path the CPU runs.
-target_compile_options(evoprog PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+  PRIVATE $<BUILD_INTERFACE:evoprog_warnings> $<BUILD_INTERFACE:evoprog_fp> fmt::fmt GDAL::GDAL PkgConfig::CAIRO
+          TBB::tbb)
 if(EVOPROG_PAGMO AND Pagmo_FOUND)
   add_library(evoprog_pagmo OBJECT ${EVOPROG_PAGMO_SOURCES})
   target_include_directories(evoprog_pagmo PRIVATE ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(evoprog_pagmo PRIVATE Pagmo::pagmo nlohmann_json::nlohmann_json fmt::fmt evoprog_warnings)
-  target_compile_options(evoprog_pagmo PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+  target_link_libraries(evoprog_pagmo PRIVATE Pagmo::pagmo nlohmann_json::nlohmann_json fmt::fmt evoprog_warnings
+                                              evoprog_fp)
   target_sources(evoprog PRIVATE $<TARGET_OBJECTS:evoprog_pagmo>)
   target_link_libraries(evoprog PRIVATE $<LINK_ONLY:Pagmo::pagmo>)
   # The registry lists the pagmo-* peers (src/registry/planners.cpp).

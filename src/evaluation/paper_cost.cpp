@@ -200,7 +200,7 @@ struct Scratch {
   static constexpr int kStack = 1024;
   double buf[7 * kStack];
   std::vector<double> heap;
-  double *ground, *seg, *climb, *glide, *turn, *flag, *along;
+  double *ground, *seg, *climb, *glide, *turn, *flag, *clearance;
   explicit Scratch(int m) {
     double* b = buf;
     if (m > kStack) {
@@ -208,7 +208,7 @@ struct Scratch {
       b = heap.data();
     }
     ground = b, seg = b + m, climb = b + 2 * m, glide = b + 3 * m, turn = b + 4 * m, flag = b + 5 * m,
-    along = b + 6 * m;
+    clearance = b + 6 * m;
   }
 };
 
@@ -249,7 +249,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   // Path length (eq. `length`), turning (eq. `turning_angle`), flight altitude
   // (eq. `flight_altitude`, waypoints 2..m) and the largest climb and glide
   // violations; C[k] = z_k - G(x_k, y_k), the clearance.
-  double* __restrict C = sp.along;
+  double* __restrict C = sp.clearance;
   tv[0] = 0.0;
   const PathSums sum = path_sums(seg, tv, cv, gv, Z, G, m, C);
   const double total = sum.total, turning = sum.turning, climb = sum.climb, glide = sum.glide;

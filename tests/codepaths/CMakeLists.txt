@@ -4,17 +4,22 @@
 add_executable(evoprog_model_dump model_dump.cpp)
 target_link_libraries(evoprog_model_dump PRIVATE evoprog evoprog_warnings)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  # The translation units that hold EVOPROG_VECTOR_CLONES loops.
-  set(EVOPROG_CLONED_SOURCES ${PROJECT_SOURCE_DIR}/src/evaluation/paper_cost.cpp
-      ${PROJECT_SOURCE_DIR}/src/scenario/terrain.cpp ${PROJECT_SOURCE_DIR}/src/path/smoother.cpp)
+  # Every library source with EVOPROG_VECTOR_CLONES loops (those that include
+  # src/core/vector_clones.hpp), so that a new one is compared too.
+  file(GLOB_RECURSE EVOPROG_LIBRARY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+  set(EVOPROG_CLONED_SOURCES)
+  foreach(f ${EVOPROG_LIBRARY_SOURCES})
+    file(STRINGS ${f} uses REGEX "#include \"[./]*core/vector_clones.hpp\"")
+    if(uses)
+      list(APPEND EVOPROG_CLONED_SOURCES ${f})
+    endif()
+  endforeach()
   foreach(isa x86-64 x86-64-v3 x86-64-v4)
     add_library(evoprog_loops_${isa} OBJECT ${EVOPROG_CLONED_SOURCES})
     target_include_directories(evoprog_loops_${isa} PRIVATE ${PROJECT_SOURCE_DIR}/include)
-    target_link_libraries(evoprog_loops_${isa} PRIVATE nlohmann_json::nlohmann_json evoprog_warnings)
+    target_link_libraries(evoprog_loops_${isa} PRIVATE nlohmann_json::nlohmann_json evoprog_warnings evoprog_fp)
     target_compile_definitions(evoprog_loops_${isa} PRIVATE EVOPROG_NO_CLONES)
-    # The library's floating-point options (src/CMakeLists.txt), one ISA.
-    target_compile_options(evoprog_loops_${isa} PRIVATE -march=${isa} -fno-math-errno -fno-trapping-math
-                                                        -ffp-contract=off)
+    target_compile_options(evoprog_loops_${isa} PRIVATE -march=${isa})
     add_executable(evoprog_model_dump_${isa} model_dump.cpp $<TARGET_OBJECTS:evoprog_loops_${isa}>)
     target_link_libraries(evoprog_model_dump_${isa} PRIVATE evoprog evoprog_warnings)
   endforeach()

@@ -14,10 +14,15 @@ ran=0
 for isa in x86-64 x86-64-v3 x86-64-v4; do
   exe="$bin/evoprog_model_dump_$isa"
   [ -x "$exe" ] || continue
+  # The CPU flags each level needs beyond the one before (the x86-64 psABI).
   case $isa in
-    x86-64-v3) grep -qw avx2 /proc/cpuinfo || { echo "skip $isa: no AVX2 on this CPU"; continue; } ;;
-    x86-64-v4) grep -qw avx512f /proc/cpuinfo || { echo "skip $isa: no AVX-512 on this CPU"; continue; } ;;
+    x86-64-v3) need="avx avx2 bmi1 bmi2 f16c fma movbe" ;;
+    x86-64-v4) need="avx avx2 bmi1 bmi2 f16c fma movbe avx512f avx512bw avx512cd avx512dq avx512vl" ;;
+    *) need="" ;;
   esac
+  missing=""
+  for flag in $need; do grep -qw "$flag" /proc/cpuinfo || missing="$missing $flag"; done
+  [ -z "$missing" ] || { echo "skip $isa: this CPU lacks$missing"; continue; }
   "$exe" "$data" > "$out/$isa.txt"
   if ! cmp -s "$out/dispatch.txt" "$out/$isa.txt"; then
     echo "FAIL: $isa differs from the dispatched build:"

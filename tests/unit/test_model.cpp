@@ -104,8 +104,8 @@ TEST(PaperCost, StraightPathOverFlatGround) {
 
 TEST(PaperCost, TurningAngleIsTheAngleToTheGoal) {
   // Eq. `turning_angle` at one interior waypoint w_2 = (50, 0): heading from
-  // w_1 = (50 - cos a, -sin a)·d, goal (100, 0). The angle is a, over the whole
-  // half-turn (and more than 0 and less than π on the way), to 1e-9 rad.
+  // w_1 = (50 - 7 cos a, ∓7 sin a), goal (100, 0). The angle is a, to 1e-9 rad,
+  // from 0 to π and on either side.
   auto s = grid_scenario(flat);
   auto ms = std::make_shared<const Mission>(s);
   PaperCost cost(ms);
