@@ -10,3 +10,6 @@ target_link_libraries(evoprog_bench PRIVATE fmt::fmt)
 add_executable(evoprog_model_rows ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_rows.cpp)
 target_link_libraries(evoprog_model_rows PRIVATE evoprog fmt::fmt)
 target_compile_definitions(evoprog_model_rows PRIVATE EVOPROG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The operators' work per individual, slot by slot (docs/speed.md).
+add_executable(evoprog_operator_rates ${CMAKE_CURRENT_SOURCE_DIR}/tools/operator_rates.cpp)
+target_link_libraries(evoprog_operator_rates PRIVATE evoprog fmt::fmt)

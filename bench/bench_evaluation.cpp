@@ -54,12 +54,17 @@ void BM_Evaluate(benchmark::State& state) {
   const Paths& p = benchmark_paths(SmootherKind::BSpline);
   Evaluation e;
   std::size_t i = 0;
+  double pairs = 0, terms = 0;
   for (auto _ : state) {
     cost->evaluate(p.control[i], p.waypoints[i], e);
     benchmark::DoNotOptimize(e);
+    pairs += static_cast<double>(e.work.threat_pairs), terms += static_cast<double>(e.work.radar_terms);
     i = (i + 1) % p.control.size();
   }
   state.counters["waypoints"] = static_cast<double>(p.waypoints[0].size());
+  // The path-dependent work per evaluation (Evaluation::work).
+  state.counters["threat_pairs"] = benchmark::Counter(pairs, benchmark::Counter::kAvgIterations);
+  state.counters["radar_terms"] = benchmark::Counter(terms, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_Evaluate);
 

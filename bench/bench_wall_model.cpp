@@ -58,6 +58,18 @@ void BM_WallVsModel(benchmark::State& state) {
   state.counters["median_ratio"] = percentile(ratios, 0.5);
   state.counters["p90_ratio"] = percentile(ratios, 0.9);
   state.counters["within_20pct"] = within;
+  // The same with the machine's drift taken out (WallModelRow::probe_ratio).
+  const std::vector<double> corrected = drift_corrected_ratios(rows);
+  state.counters["drift_corrected_within_20pct"] =
+      static_cast<double>(
+          std::count_if(corrected.begin(), corrected.end(), [](double x) { return x <= 1.2 && x >= 1 / 1.2; })) /
+      static_cast<double>(std::max<std::size_t>(1, corrected.size()));
+  state.counters["drift_corrected_worst"] =
+      corrected.empty() ? 0 : *std::max_element(corrected.begin(), corrected.end());
+  // How much the machine's speed moved during the sweep: p90 over p10 of the probes.
+  std::vector<double> probes;
+  for (const auto& r : rows) probes.push_back(r.probe_ratio);
+  state.counters["probe_p90_over_p10"] = percentile(probes, 0.9) / std::max(percentile(probes, 0.1), 1e-12);
   if (worst)
     state.SetLabel(fmt::format("worst {} on {}: wall {:.2f} ms, model {:.2f} ms", genome_to_hex(worst->genome),
                                worst->scenario, worst->wall_median_s * 1e3, worst->model_median_s * 1e3));

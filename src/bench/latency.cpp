@@ -5,8 +5,12 @@
 #include <cmath>
 #include <ctime>
 
+#include <chrono>
+
 #include "evoprog/core/rng.hpp"
 #include "evoprog/planner/genome.hpp"
+#include "evoprog/planner/named_planner.hpp"
+#include "evoprog/scenario/generator.hpp"
 
 namespace evoprog {
 
@@ -66,6 +70,31 @@ std::uint64_t wall_model_genome(std::uint64_t seed, int index) {
   return rng.next();
 }
 
+double wall_model_probe() {
+  static const auto cost =
+      make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario())));
+  const PlannerSpec ga = onboard_ga_spec();
+  std::vector<double> ratios;
+  for (std::uint64_t r = 0; r < 3; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Planner p(ga, cost, derive_seed(3, {r}), ClockKind::Model, EndingOverride{EndKind::Generations, 30, 0});
+    p.run();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ratios.push_back(wall / std::max(p.model_time_s(), 1e-12));
+  }
+  return percentile(ratios, 0.5);
+}
+
+std::vector<double> drift_corrected_ratios(const std::vector<WallModelRow>& rows) {
+  std::vector<double> probes;
+  for (const auto& r : rows)
+    if (r.probe_ratio > 0) probes.push_back(r.probe_ratio);
+  const double typical = percentile(probes, 0.5);
+  std::vector<double> out;
+  for (const auto& r : rows) out.push_back(r.probe_ratio > 0 ? r.ratio * typical / r.probe_ratio : r.ratio);
+  return out;
+}
+
 std::vector<WallModelRow> wall_model_sweep(
     const std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>>& costs,
     const WallModelOptions& options) {
@@ -76,13 +105,14 @@ std::vector<WallModelRow> wall_model_sweep(
   for (int g = 0; g < options.genomes; ++g) {
     const std::uint64_t genome = wall_model_genome(options.seed, g);
     ResolvedPlanner planner = resolve_planner({.genome = genome});
+    const double probe = options.probe ? wall_model_probe() : 0;
     for (const auto& [name, cost] : costs) {
       LatencyOptions lo;
       lo.runs = options.runs;
       lo.first_seed = 1;
       lo.budget = budget;
       const LatencyReport lr = measure_latency(planner, cost, lo);
-      WallModelRow row{genome, name, lr.wall_p50_s, lr.model_p50_s, 0};
+      WallModelRow row{genome, name, lr.wall_p50_s, lr.model_p50_s, 0, probe};
       row.ratio = row.model_median_s > 0 ? row.wall_median_s / row.model_median_s : 0;
       rows.push_back(row);
     }

@@ -221,6 +221,15 @@ double PaperCost::reference_evaluation_s(int m) const {
   return (6.8e-9 + 0.37e-9 * sites + 0.15e-9 * zones) * m;
 }
 
+double PaperCost::reference_work_s(const PathWork& w) const {
+  // Per waypoint tested against a threat (a chunk near a site or zone: the
+  // distance or rectangle test, a branch the path makes unpredictable) and per
+  // radar term computed (the mask lookup, attitude, RCS, detection
+  // probability); fitted with the operator rates to the wall time of random
+  // genomes (docs/speed.md "The model counts where the path flies").
+  return 5.4e-9 * static_cast<double>(w.threat_pairs) + 18.6e-9 * static_cast<double>(w.radar_terms);
+}
+
 void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) const {
   const Scenario& sc = mission_->scenario();
   const Terrain& terrain = mission_->terrain();
@@ -317,10 +326,13 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
 
   // Missiles (eqs. `missile`, `f_missile`), waypoints 2..m.
   double missile = 0;
+  long pairs = 0, terms = 0;  // Evaluation::work
   for (const auto& ms : missiles_)
     for (int c = 0; c < chunks; ++c) {
       if (box_d2(c, ms.x, ms.y, ms.z) > ms.r2) continue;
-      for (int j = std::max(1, c * K), e = std::min(m, (c + 1) * K); j < e; ++j) {
+      const int j0 = std::max(1, c * K), e = std::min(m, (c + 1) * K);
+      pairs += e - j0;
+      for (int j = j0; j < e; ++j) {
         const double dx = X[j] - ms.x, dy = Y[j] - ms.y, dz = Z[j] - ms.z;
         const double d2 = dx * dx + dy * dy + dz * dz;
         if (d2 <= ms.r2) missile += ms.r4 / (ms.r4 + d2 * d2);
@@ -370,12 +382,15 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
     for (const auto& rs : radars_)
       for (int c = 0; c < chunks; ++c) {
         if (box_d2(c, rs.x, rs.y, rs.z) > rs.r2) continue;
-        for (int j = std::max(1, c * K), e = std::min(m, (c + 1) * K); j < e; ++j) {
+        const int j0 = std::max(1, c * K), e = std::min(m, (c + 1) * K);
+        pairs += e - j0;
+        for (int j = j0; j < e; ++j) {
           const double x = X[j], y = Y[j], z = Z[j];
           const double rx = rs.x - x, ry = rs.y - y, rz = rs.z - z;
           const double d2 = rx * rx + ry * ry + rz * rz;
           if (d2 > rs.r2) continue;
           if (z <= rs.mask.min_visible(x, y)) continue;  // hidden by the terrain
+          ++terms;
           const Attitude& A = attitude(j);
           // ψe, the angle between velocity and sight line: cos ψe = β_z, sin ψe = α_z.
           const double vr = A.vx * rx + A.vy * ry + A.vz * rz;
@@ -429,7 +444,9 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
       for (int c = 0; c < chunks; ++c) {
         const double* b = bx + 6 * c;
         if (b[1] <= r.x0 || b[0] >= r.x1 || b[3] <= r.y0 || b[2] >= r.y1) continue;
-        for (int k = c * K, e = std::min(m, (c + 1) * K); k < e; ++k) {
+        const int k0 = c * K, e = std::min(m, (c + 1) * K);
+        pairs += e - k0;
+        for (int k = k0; k < e; ++k) {
           if (r.contains_open(X[k], Y[k])) in[k] = 1;
           if (k == 0 || cr[k]) continue;
           const double x0 = std::min(X[k - 1], X[k]), x1 = std::max(X[k - 1], X[k]);
@@ -460,6 +477,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   out.g.no_fly = inside;
   out.g.range = out_of_range;
   out.no_fly_segments = crossing;
+  out.work = {pairs, terms};
   const Weights& wt = sc.weights;
   out.fitness = wt[0] * out.f.length + wt[1] * out.f.altitude + wt[2] * out.f.radar + wt[3] * out.f.missile +
                 wt[4] * out.f.turning;

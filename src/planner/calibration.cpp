@@ -47,7 +47,8 @@ Calibration calibrate() {
     blocks.push_back(since(t0) / kBlock);
   }
   c.evaluation_s = median(blocks);
-  c.reference_evaluation_s = pb.reference_evaluation_s();
+  // The reference time of these evaluations, their path-dependent work included.
+  c.reference_evaluation_s = pb.reference_evaluation_s() + pb.reference_work_s(ws.work) / (7.0 * kBlock);
   c.rates.evaluation_scale = c.evaluation_s / c.reference_evaluation_s;
 
   // Operator work: two planners' wall time beyond their evaluations, over its reference time.
@@ -66,7 +67,7 @@ Calibration calibrate() {
       c.planner_evaluations += p.evaluations();
       const double reference = p.model_work().reference_s();
       c.planner_operator_s += reference;
-      extra.push_back((wall - static_cast<double>(p.evaluations()) * c.evaluation_s) / std::max(reference, 1e-12));
+      extra.push_back((wall - p.evaluation_model_s() * c.rates.evaluation_scale) / std::max(reference, 1e-12));
     }
     scale = std::max(scale, median(extra));  // the dearer of the two planners
   }

@@ -42,6 +42,7 @@ Planner::Planner(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost,
   const Mission& ms = cost->mission();
   const int n = control_point_count(spec_, ms.length() / ms.unit());
   problem_ = std::make_unique<Problem>(std::move(cost), n, spec_.smoother);
+  work_.individual_s = reference_individual_s(spec_, problem_->layout().genes());
   sorter_ = make_sorter(spec_.sort, spec_.sort_param);
   selector_ = make_selector(spec_.selection, spec_.selection_param);
   explorer_ = spec_.explore == ExploreKind::None ? nullptr : make_explorer(spec_.explore, spec_.explore_param);
@@ -94,8 +95,12 @@ double Planner::elapsed_s() const {
 }
 
 double Planner::model_time_s() const {
-  return static_cast<double>(state_.evaluations) * problem_->reference_evaluation_s() * rates_.evaluation_scale +
-         work_.reference_s() * rates_.operator_scale;
+  return evaluation_model_s() * rates_.evaluation_scale + work_.reference_s() * rates_.operator_scale;
+}
+
+double Planner::evaluation_model_s() const {
+  return static_cast<double>(state_.evaluations) * problem_->reference_evaluation_s() +
+         problem_->reference_work_s(ws_.work);
 }
 
 double Planner::clock_s() const { return clock_ == ClockKind::Model ? model_time_s() : elapsed_s(); }

@@ -37,8 +37,9 @@ Problem::Problem(std::shared_ptr<const CostModel> cost, int n, SmootherKind smoo
   const SmootherKind kind = cost_->required_smoother().value_or(smoother);
   if (kind == SmootherKind::Polyline) layout_.m = layout_.n + 2;
   smoother_ = shared_smoother(kind, layout_.n + 2, layout_.m);
-  reference_evaluation_s_ =
-      2e-9 * layout_.n + reference_smooth_s(kind, layout_.n + 2, layout_.m) + cost_->reference_evaluation_s(layout_.m);
+  reference_evaluation_s_ = kEvaluationOverheadS + 2e-9 * layout_.n +
+                            reference_smooth_s(kind, layout_.n + 2, layout_.m) +
+                            cost_->reference_evaluation_s(layout_.m);
 }
 
 void Problem::control_points(std::span<const double> g, Path3& out) const {
@@ -60,6 +61,7 @@ void Problem::evaluate(std::span<const double> genes, Workspace& ws, Evaluation&
   control_points(genes, ws.control);
   smoother_->smooth(ws.control, ws.waypoints);
   cost_->evaluate(ws.control, ws.waypoints, out);
+  ws.work += out.work;
 }
 
 void Problem::canonicalize(std::span<double> g) const {

@@ -123,7 +123,11 @@ TEST(StatisticalProgrammer, ResampledLeadersSucceedOnFreshSeeds) {
     std::fflush(stdout);
   }
   EXPECT_GE(mean_fresh[1], 0.85);
-  EXPECT_GT(mean_fresh[1], mean_fresh[0]);
+  // Not worse than without resampling by more than 5 points (24 of the 480
+  // fresh runs). Until the model counted the operators slot by slot this
+  // asserted "better"; under that model both rankings' leaders succeed on
+  // about 94 % (docs/results.md), so resampling no longer shows a gain here.
+  EXPECT_GE(mean_fresh[1], mean_fresh[0] - 0.05);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Model time (docs/programmer.md "Time"): an evaluation costs its problem's
-// reference time, which counts the smoother and the threats; the operators'
-// work is counted in ModelWork; model time is exactly the sum of the two.
+// reference time, which counts the smoother and the threats, plus the
+// path-dependent work it reports; the operators' work is counted in ModelWork
+// at rates that depend on the planner's operators; model time is exactly the
+// sum.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,9 +26,9 @@ TEST(ModelTime, AnEvaluationCostsItsSmootherAndCostModel) {
   const auto cost = cost_of(default_scenario());
   const Problem bspline(cost, 60, SmootherKind::BSpline), bezier(cost, 60, SmootherKind::Bezier);
   const Layout& L = bspline.layout();
-  EXPECT_DOUBLE_EQ(
-      bspline.reference_evaluation_s(),
-      2e-9 * L.n + reference_smooth_s(SmootherKind::BSpline, L.n + 2, L.m) + cost->reference_evaluation_s(L.m));
+  EXPECT_DOUBLE_EQ(bspline.reference_evaluation_s(), kEvaluationOverheadS + 2e-9 * L.n +
+                                                         reference_smooth_s(SmootherKind::BSpline, L.n + 2, L.m) +
+                                                         cost->reference_evaluation_s(L.m));
   // The Bezier curve applies a dense m × N matrix: dearer than the B-spline's
   // four terms per waypoint, and more so the more control points.
   EXPECT_GT(bezier.reference_evaluation_s(), 1.5 * bspline.reference_evaluation_s());
@@ -44,6 +46,52 @@ TEST(ModelTime, ThreatsCostTime) {
   const auto with = cost_of(default_scenario()), without = cost_of(open);
   EXPECT_GT(with->reference_evaluation_s(70), without->reference_evaluation_s(70));
   EXPECT_DOUBLE_EQ(without->reference_evaluation_s(70), 70 * 6.8e-9);
+}
+
+TEST(ModelTime, APathThroughThreatsCostsMoreThanOneAroundThem) {
+  // Evaluation::work: the waypoints tested against a threat and the radar
+  // terms computed depend on where the path flies.
+  Scenario sc = default_scenario();
+  sc.missiles.clear();
+  sc.no_fly_zones.clear();
+  sc.radars.resize(1);
+  const Site radar = sc.radars[0];
+  const auto cost = cost_of(sc);
+  const Terrain& ground = cost->mission().terrain();
+  const auto straight = [&](double y, Path3& p) {  // across the site's disc, at the safe height
+    p.resize(40);
+    for (int k = 0; k < 40; ++k) {
+      const double x = radar.center.x - radar.radius + k * radar.radius / 19.5;
+      p.set(k, {x, y, ground.height(x, y) + sc.safe_height});
+    }
+  };
+  Path3 through, around;
+  straight(radar.center.y, through);
+  straight(radar.center.y + 3 * radar.radius, around);
+  Evaluation in, out;
+  cost->evaluate(through, through, in);
+  cost->evaluate(around, around, out);
+  EXPECT_GT(in.work.threat_pairs, 30);
+  EXPECT_GT(in.work.radar_terms, 0);
+  EXPECT_EQ(out.work.threat_pairs, 0);
+  EXPECT_EQ(out.work.radar_terms, 0);
+  EXPECT_GT(cost->reference_work_s(in.work), 0);
+  EXPECT_EQ(cost->reference_work_s(out.work), 0);
+}
+
+TEST(ModelTime, AnIndividualCostsWhatItsOperatorsDo) {
+  // reference_individual_s: the table of src/planner/model_rates.cpp.
+  const PlannerSpec ga = find_planner("ga").spec;
+  PlannerSpec pso = ga, nds = ga;
+  pso.exploit = ExploitKind::Pso;
+  nds.sort = SortKind::NonDominated;
+  EXPECT_GT(reference_individual_s(pso, 42), reference_individual_s(ga, 42));
+  EXPECT_GT(reference_individual_s(ga, 189), 2 * reference_individual_s(ga, 42));  // more genes, more work
+  // The non-dominated sort's work per individual grows with the population.
+  PlannerSpec big = nds;
+  big.individuals = 5;  // 200
+  EXPECT_GT(reference_individual_s(big, 42), 1.5 * reference_individual_s(nds, 42));
+  EXPECT_GT(reference_individual_s(nds, 42), reference_individual_s(ga, 42));
 }
 
 TEST(ModelTime, ARunLimitHoldsOnTheRunsClock) {
@@ -89,8 +137,11 @@ TEST(ModelTime, IsTheEvaluationsAndTheCountedWork) {
   EXPECT_DOUBLE_EQ(w.clone_pairs, 4 * size * (size - 1) / 2);
   EXPECT_DOUBLE_EQ(w.pair_genes, 4 * (size * (size - 1) / 2 + size) * genes);
   EXPECT_GT(w.heuristic_genes, size * genes);  // the initial population and the injections
-  EXPECT_DOUBLE_EQ(p.model_time_s(),
-                   static_cast<double>(p.evaluations()) * p.problem().reference_evaluation_s() + w.reference_s());
+  EXPECT_DOUBLE_EQ(w.individual_s, reference_individual_s(spec, static_cast<int>(genes)));
+  EXPECT_GT(p.path_work().threat_pairs, 0);  // the default scenario's threats
+  EXPECT_DOUBLE_EQ(p.evaluation_model_s(), static_cast<double>(p.evaluations()) * p.problem().reference_evaluation_s() +
+                                               p.problem().reference_work_s(p.path_work()));
+  EXPECT_DOUBLE_EQ(p.model_time_s(), p.evaluation_model_s() + w.reference_s());
 }
 
 }  // namespace

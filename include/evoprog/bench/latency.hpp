@@ -51,6 +51,9 @@ struct WallModelRow {
   std::string scenario;
   double wall_median_s = 0, model_median_s = 0;
   double ratio = 0;  ///< wall_median_s / model_median_s
+  /// The machine's speed when the row was measured: wall_model_probe() taken
+  /// just before the genome's rows (0 without WallModelOptions::probe).
+  double probe_ratio = 0;
 };
 
 /// How the sweep runs each genome: under the model clock, ended at
@@ -60,7 +63,20 @@ struct WallModelOptions {
   std::uint64_t seed = 1;  ///< draws the random genomes
   int runs = 3;
   double model_seconds = 0.01;
+  /// Time wall_model_probe() before each genome, so that a reader can take out
+  /// the drift of a machine whose speed changes during the sweep (a shared VM).
+  bool probe = true;
 };
+
+/// The wall time over the model time of a fixed workload (the on-board GA for
+/// 30 generations on the default scenario, the median of 3 runs): how fast the
+/// machine runs now against the reference rates. About 10 ms.
+double wall_model_probe();
+
+/// The rows' ratios with the machine's drift taken out: each ratio times the
+/// sweep's median probe ratio over the row's own (the rows unchanged when
+/// they have no probe).
+std::vector<double> drift_corrected_ratios(const std::vector<WallModelRow>& rows);
 
 /// The sweep's genome number `index` drawn from `seed` (also the rows that
 /// the model's rates are fitted to, bench/tools/model_rows.cpp).

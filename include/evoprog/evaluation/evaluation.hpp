@@ -25,6 +25,20 @@ struct Constraints {
   double total() const { return climb + glide + min_height + no_fly + range; }
 };
 
+/// Work of an evaluation that depends on where the path flies, which model
+/// time counts beyond the per-waypoint cost (CostModel::reference_work_s;
+/// docs/programmer.md "Time"). The paper's model: the waypoint-threat pairs
+/// it tested (the waypoints of the chunks whose box meets a radar's or
+/// missile site's sphere or a no-fly zone), and the radar terms it computed
+/// (the waypoint in range and visible from the antenna).
+struct PathWork {
+  long threat_pairs = 0, radar_terms = 0;
+  PathWork& operator+=(const PathWork& o) {
+    threat_pairs += o.threat_pairs, radar_terms += o.radar_terms;
+    return *this;
+  }
+};
+
 /// Everything known about one path after evaluation.
 struct Evaluation {
   Objectives f;
@@ -32,6 +46,7 @@ struct Evaluation {
   Constraints g;
   int no_fly_segments = 0;  ///< segments between waypoints that cross a no-fly zone
   bool success = false;     ///< the paper's rule, see `is_success`
+  PathWork work;            ///< what this evaluation cost beyond its waypoints (model time)
 };
 
 /// Paper section V.B: at most one constraint violated, and by at most 0.1.

@@ -49,6 +49,7 @@ class PaperCost final : public CostModel {
   /// per no-fly zone (fitted to 24 maps: the presets and the paper's maps,
   /// docs/speed.md "The model after the faster evaluation").
   double reference_evaluation_s(int m) const override;
+  double reference_work_s(const PathWork& w) const override;
   /// Height of each radar's antenna above the ground (the UAV's safe height).
   double antenna_height() const { return antenna_h_; }
   /// Along-path length of the take-off (landing) phase of a path of `total` length: the

@@ -11,7 +11,7 @@ namespace evoprog {
 struct Calibration {
   ModelRates rates;                   ///< this machine's evaluation and operator work over the reference's
   double evaluation_s = 0;            ///< one evaluation of the benchmark mission (smoother included)
-  double reference_evaluation_s = 0;  ///< its reference time (Problem::reference_evaluation_s)
+  double reference_evaluation_s = 0;  ///< its reference time (Problem::reference_evaluation_s and path work)
   int waypoints = 0;                  ///< its waypoints m
   double planner_s = 0;               ///< the reference planner runs, wall time
   long planner_evaluations = 0;

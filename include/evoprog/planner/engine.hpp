@@ -35,26 +35,35 @@ enum class ClockKind { Wall, Model };
 
 /// Model time (docs/programmer.md "Time"): what a run's work costs on the
 /// reference machine. An evaluation costs its Problem's reference_evaluation_s
-/// (decoding, smoother, cost model); the rest of the work is counted in
+/// (decoding, smoother, cost model) plus the reference time of the
+/// path-dependent work it reports (Evaluation::work, e.g. the threats a path
+/// flies through: Problem::reference_work_s); the rest of the work is counted in
 /// ModelWork and costs, per unit (fitted to the wall time of random genomes on
 /// Cases 1-4 and the paper's maps, docs/speed.md): an individual in a
-/// generation (operators, sort, replacement), a gene drawn by
+/// generation (operators, sort, replacement: reference_individual_s, which
+/// depends on the planner's operators and its genes), a gene drawn by
 /// heuristic_individual, a gene of an antibody distance between two
 /// individuals, a forbid-clones comparison of two individuals.
-inline constexpr double kModelSecondsPerIndividual = 2.5e-6;
-inline constexpr double kModelSecondsPerHeuristicGene = 32e-9;
-inline constexpr double kModelSecondsPerPairGene = 1.6e-9;
-inline constexpr double kModelSecondsPerClonePair = 16e-9;
+inline constexpr double kModelSecondsPerHeuristicGene = 21e-9;
+inline constexpr double kModelSecondsPerPairGene = 1.3e-9;
+inline constexpr double kModelSecondsPerClonePair = 1.9e-9;
+
+/// Reference time of one individual in one generation of a planner with
+/// `genes` genes: the work of its Exploit, Explore, So and Se operators (a
+/// table measured slot by slot, src/planner/model_rates.cpp) and of the rest
+/// of a generation (fitted scale). docs/speed.md "The operators' work, slot by slot".
+double reference_individual_s(const PlannerSpec& spec, int genes);
 
 /// The work of a run that model time counts beyond its evaluations.
 struct ModelWork {
+  double individual_s = 0;     ///< the planner's reference_individual_s
   double individuals = 0;      ///< population size, per population and generation
   double heuristic_genes = 0;  ///< genes of heuristic individuals (initial population, restarts, injection)
   double pair_genes = 0;       ///< antibody: genes of the pairwise distances
   double clone_pairs = 0;      ///< forbid clones: pairs compared
   /// Reference seconds of this work.
   double reference_s() const {
-    return individuals * kModelSecondsPerIndividual + heuristic_genes * kModelSecondsPerHeuristicGene +
+    return individuals * individual_s + heuristic_genes * kModelSecondsPerHeuristicGene +
            pair_genes * kModelSecondsPerPairGene + clone_pairs * kModelSecondsPerClonePair;
   }
 };
@@ -129,6 +138,11 @@ class Planner {
   double clock_s() const;
   /// Model time of the work done so far (evaluations and operator work).
   double model_time_s() const;
+  /// The evaluations' part of model time at the reference rates (before
+  /// ModelRates::evaluation_scale): their reference_evaluation_s and their path work.
+  double evaluation_model_s() const;
+  /// The evaluations' path-dependent work so far (Evaluation::work summed).
+  const PathWork& path_work() const { return ws_.work; }
   /// The operator work counted so far (model time beyond the evaluations).
   const ModelWork& model_work() const { return work_; }
   /// The rates of model time (the reference constants unless set); set before run().

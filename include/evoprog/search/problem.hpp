@@ -26,6 +26,11 @@ struct Layout {
 /// SearchBox) replaces the default y and z ranges.
 Layout make_layout(const Mission& mission, int n, const std::optional<SearchBox>& box = std::nullopt);
 
+/// The fixed part of one evaluation's reference time, whatever its size
+/// (calls, scratch set-up, the cost model's per-call work): fitted with the
+/// operator rates to the wall time of random genomes (docs/speed.md).
+inline constexpr double kEvaluationOverheadS = 40e-9;
+
 /// A mission, a smoother and a cost model bound together: decodes and scores
 /// genomes. Read-only after construction, so threads may share it; the scratch
 /// buffers live in Workspace.
@@ -40,14 +45,18 @@ class Problem {
   const CostModel& cost() const { return *cost_; }
   const Layout& layout() const { return layout_; }
   const Smoother& smoother() const { return *smoother_; }
-  /// Reference time of one evaluate(): decoding (2 ns per control point), the
-  /// smoother's reference_smooth_s and the cost model's reference_evaluation_s.
+  /// Reference time of one evaluate(): a fixed part (kEvaluationOverheadS),
+  /// decoding (2 ns per control point), the smoother's reference_smooth_s and
+  /// the cost model's reference_evaluation_s.
   /// The model time of one evaluation (docs/programmer.md "Time").
   double reference_evaluation_s() const { return reference_evaluation_s_; }
+  /// Reference time of path-dependent work (CostModel::reference_work_s).
+  double reference_work_s(const PathWork& w) const { return cost_->reference_work_s(w); }
 
   /// Scratch space for one thread.
   struct Workspace {
     Path3 control, waypoints;
+    PathWork work;  ///< the sum of the evaluations' Evaluation::work (model time)
   };
   /// Genes (rotated frame) to N = n + 2 world points, start and goal included.
   void control_points(std::span<const double> genes, Path3& out) const;
