@@ -39,6 +39,13 @@ std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>> sweep_miss
   return out;
 }
 
+/// The share of ratios within 20 % of 1.
+double share_within_20pct(const std::vector<double>& ratios) {
+  const auto near = [](double x) { return x <= 1.2 && x >= 1 / 1.2; };
+  return static_cast<double>(std::count_if(ratios.begin(), ratios.end(), near)) /
+         static_cast<double>(std::max<std::size_t>(1, ratios.size()));
+}
+
 void BM_WallVsModel(benchmark::State& state) {
   WallModelOptions opt;
   if (const char* g = std::getenv("EVOPROG_WALL_GENOMES")) opt.genomes = std::max(1, std::atoi(g));
@@ -51,19 +58,13 @@ void BM_WallVsModel(benchmark::State& state) {
     ratios.push_back(r.ratio);
     if (!worst || r.ratio > worst->ratio) worst = &r;
   }
-  const double within = static_cast<double>(std::count_if(ratios.begin(), ratios.end(),
-                                                          [](double x) { return x <= 1.2 && x >= 1 / 1.2; })) /
-                        static_cast<double>(std::max<std::size_t>(1, ratios.size()));
   state.counters["worst_ratio"] = worst ? worst->ratio : 0;
   state.counters["median_ratio"] = percentile(ratios, 0.5);
   state.counters["p90_ratio"] = percentile(ratios, 0.9);
-  state.counters["within_20pct"] = within;
+  state.counters["within_20pct"] = share_within_20pct(ratios);
   // The same with the machine's drift taken out (WallModelRow::probe_ratio).
   const std::vector<double> corrected = drift_corrected_ratios(rows);
-  state.counters["drift_corrected_within_20pct"] =
-      static_cast<double>(
-          std::count_if(corrected.begin(), corrected.end(), [](double x) { return x <= 1.2 && x >= 1 / 1.2; })) /
-      static_cast<double>(std::max<std::size_t>(1, corrected.size()));
+  state.counters["drift_corrected_within_20pct"] = share_within_20pct(corrected);
   state.counters["drift_corrected_worst"] =
       corrected.empty() ? 0 : *std::max_element(corrected.begin(), corrected.end());
   // How much the machine's speed moved during the sweep: p90 over p10 of the probes.

@@ -48,11 +48,10 @@ int main(int argc, char** argv) {
         if (seed == 0) continue;  // the untimed first run
         const ModelWork& w = p.model_work();
         fmt::print("{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{:.6g}\n",
-                   genome_to_hex(genome), cost->mission().scenario().name, seed, wall, p.model_time_s(),
-                   p.evaluations(), p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes,
-                   w.individual_s, w.pair_genes, w.clone_pairs, p.generation(), p.path_work().threat_pairs,
-                   p.path_work().radar_terms, p.problem().layout().m, sc.radars.size() + sc.missiles.size(),
-                   sc.no_fly_zones.size(), probe);
+                   genome_to_hex(genome), sc.name, seed, wall, p.model_time_s(), p.evaluations(),
+                   p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.individual_s, w.pair_genes,
+                   w.clone_pairs, p.generation(), p.path_work().threat_pairs, p.path_work().radar_terms,
+                   p.problem().layout().m, sc.radars.size() + sc.missiles.size(), sc.no_fly_zones.size(), probe);
       }
     }
     std::fflush(stdout);

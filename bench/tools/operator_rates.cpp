@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "evoprog/core/memory.hpp"
@@ -67,27 +68,19 @@ int main(int argc, char** argv) {
     int value;
     PlannerSpec spec;
   };
+  // The GA, and the GA with one slot set to each of its other values.
   std::vector<Variant> variants{{"base", 0, ga}};
-  for (int v = 0; v <= 8; ++v) {
-    PlannerSpec s = ga;
-    s.exploit = static_cast<ExploitKind>(v);
-    if (s.exploit != ga.exploit) variants.push_back({"Exploit", v, s});
-  }
-  for (int v = 0; v < 8; ++v) {
-    PlannerSpec s = ga;
-    s.explore = static_cast<ExploreKind>(v);
-    if (s.explore != ga.explore) variants.push_back({"Explore", v, s});
-  }
-  for (int v = 0; v < 4; ++v) {
-    PlannerSpec s = ga;
-    s.sort = static_cast<SortKind>(v);
-    if (s.sort != ga.sort) variants.push_back({"So", v, s});
-  }
-  for (int v = 0; v < 4; ++v) {
-    PlannerSpec s = ga;
-    s.selection = static_cast<SelectionKind>(v);
-    if (s.selection != ga.selection) variants.push_back({"Se", v, s});
-  }
+  const auto vary = [&](const char* slot, int values, auto PlannerSpec::*field) {
+    for (int v = 0; v < values; ++v) {
+      PlannerSpec s = ga;
+      s.*field = static_cast<std::remove_reference_t<decltype(s.*field)>>(v);
+      if (!(s == ga)) variants.push_back({slot, v, s});
+    }
+  };
+  vary("Exploit", 9, &PlannerSpec::exploit);  // 8 = JADE, outside the genome
+  vary("Explore", 8, &PlannerSpec::explore);
+  vary("So", 4, &PlannerSpec::sort);
+  vary("Se", 4, &PlannerSpec::selection);
 
   // Every configuration is a variant at a population size and a control-point
   // rule; the runs go round all configurations in turn, so that a change of

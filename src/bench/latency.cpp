@@ -2,10 +2,9 @@
 #include "evoprog/bench/latency.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <ctime>
-
-#include <chrono>
 
 #include "evoprog/core/rng.hpp"
 #include "evoprog/planner/genome.hpp"
