@@ -60,6 +60,8 @@ RadarMask::RadarMask(const Terrain& terrain, Vec2 center, double radius, double 
 
 PaperCost::PaperCost(std::shared_ptr<const Mission> mission, RadarModel radar)
     : mission_(std::move(mission)), radar_(radar) {
+  rcs_.a2 = radar_.a * radar_.a, rcs_.b2 = radar_.b * radar_.b, rcs_.c2 = radar_.c * radar_.c;
+  rcs_.inv_sqrt_k = 1.0 / std::sqrt(std::numbers::pi * rcs_.a2 * rcs_.b2 * rcs_.c2);
   const Scenario& sc = mission_->scenario();
   const Terrain& t = mission_->terrain();
   // The antenna stands on a mast as tall as the UAV's safe height (docs/model.md).
@@ -195,6 +197,29 @@ EVOPROG_VECTOR_CLONES double max_shortfall(const double* __restrict C, int k0, i
   return std::max(std::max(lane[0], lane[1]), std::max(lane[2], lane[3]));
 }
 
+/// Waypoints per chunk of the threat culling (evaluate).
+constexpr int kChunk = 8;
+
+/// The bounding boxes of the path's chunks of waypoints (evaluate), one array
+/// per bound.
+struct ChunkBoxes {
+  const double *x0, *x1, *y0, *y1, *z0, *z1;
+  int chunks;
+};
+
+/// The squared distance from point (px, py, pz) to every chunk's box, in one
+/// pass over the chunks that vectorises (element-wise: the same bits on every
+/// code path).
+EVOPROG_VECTOR_CLONES void cull_pass(const ChunkBoxes& b, double px, double py, double pz, double* __restrict d2) {
+  const double* __restrict x0 = b.x0, * __restrict x1 = b.x1, * __restrict y0 = b.y0, * __restrict y1 = b.y1, * __restrict z0 = b.z0, * __restrict z1 = b.z1;
+  for (int c = 0; c < b.chunks; ++c) {
+    const double dx = std::max(std::max(x0[c] - px, 0.0), px - x1[c]);
+    const double dy = std::max(std::max(y0[c] - py, 0.0), py - y1[c]);
+    const double dz = std::max(std::max(z0[c] - pz, 0.0), pz - z1[c]);
+    d2[c] = dx * dx + dy * dy + dz * dz;
+  }
+}
+
 /// Scratch arrays of one evaluation, on the stack up to 1024 waypoints.
 struct Scratch {
   static constexpr int kStack = 1024;
@@ -295,15 +320,20 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   // (including the waypoint before it, for segments) is tested against a
   // site's sphere or a zone's rectangle, and only the chunks that meet it pay
   // the per-waypoint work.
-  constexpr int K = 8;
+  constexpr int K = kChunk;
   const int chunks = (m + K - 1) / K;
-  double box[6 * ((Scratch::kStack + K - 1) / K)];
+  constexpr int kStackChunks = (Scratch::kStack + K - 1) / K;
+  double box_stack[7 * kStackChunks];
   std::vector<double> box_heap;
-  double* bx = box;
-  if (chunks > (Scratch::kStack + K - 1) / K) {
-    box_heap.resize(6 * static_cast<std::size_t>(chunks));
-    bx = box_heap.data();
+  double* bb = box_stack;
+  if (chunks > kStackChunks) {
+    box_heap.resize(7 * static_cast<std::size_t>(chunks));
+    bb = box_heap.data();
   }
+  // Structure of arrays: x0, x1, y0, y1, z0, z1 of every chunk, then the
+  // squared distances of one site to them (cull_pass).
+  double *bx0 = bb, *bx1 = bb + chunks, *by0 = bb + 2 * chunks, *by1 = bb + 3 * chunks, *bz0 = bb + 4 * chunks,
+         *bz1 = bb + 5 * chunks, *near2 = bb + 6 * chunks;
   for (int c = 0; c < chunks; ++c) {
     const int k0 = std::max(0, c * K - 1), k1 = std::min(m, (c + 1) * K);
     double x0 = X[k0], x1 = X[k0], y0 = Y[k0], y1 = Y[k0], z0 = Z[k0], z1 = Z[k0];
@@ -312,38 +342,32 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
       y0 = std::min(y0, Y[k]), y1 = std::max(y1, Y[k]);
       z0 = std::min(z0, Z[k]), z1 = std::max(z1, Z[k]);
     }
-    double* b = bx + 6 * c;
-    b[0] = x0, b[1] = x1, b[2] = y0, b[3] = y1, b[4] = z0, b[5] = z1;
+    bx0[c] = x0, bx1[c] = x1, by0[c] = y0, by1[c] = y1, bz0[c] = z0, bz1[c] = z1;
   }
-  // Squared distance from a point to chunk c's box.
-  auto box_d2 = [bx](int c, double px, double py, double pz) {
-    const double* b = bx + 6 * c;
-    const double dx = std::max({b[0] - px, 0.0, px - b[1]});
-    const double dy = std::max({b[2] - py, 0.0, py - b[3]});
-    const double dz = std::max({b[4] - pz, 0.0, pz - b[5]});
-    return dx * dx + dy * dy + dz * dz;
-  };
+  const ChunkBoxes boxes{bx0, bx1, by0, by1, bz0, bz1, chunks};
 
   // Missiles (eqs. `missile`, `f_missile`), waypoints 2..m.
   double missile = 0;
   long pairs = 0, terms = 0;  // Evaluation::work
-  for (const auto& ms : missiles_)
+  for (const auto& ms : missiles_) {
+    cull_pass(boxes, ms.x, ms.y, ms.z, near2);
     for (int c = 0; c < chunks; ++c) {
-      if (box_d2(c, ms.x, ms.y, ms.z) > ms.r2) continue;
+      if (near2[c] > ms.r2) continue;
       const int j0 = std::max(1, c * K), e = std::min(m, (c + 1) * K);
       pairs += e - j0;
       for (int j = j0; j < e; ++j) {
         const double dx = X[j] - ms.x, dy = Y[j] - ms.y, dz = Z[j] - ms.z;
         const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 <= ms.r2) missile += ms.r4 / (ms.r4 + d2 * d2);
+        // Branch-free: a far waypoint adds +0, which leaves the sum's bits as they are.
+        missile += d2 <= ms.r2 ? ms.r4 / (ms.r4 + d2 * d2) : 0.0;
       }
     }
+  }
 
   // Radar (eqs. `p_radar`, `RCS`, `radar`) with the terrain mask, waypoints 2..m.
   double radar = 0;
   if (!radars_.empty()) {
-    const double a2 = radar_.a * radar_.a, b2 = radar_.b * radar_.b, c2 = radar_.c * radar_.c;
-    const double inv_sqrt_k = 1.0 / std::sqrt(std::numbers::pi * a2 * b2 * c2);
+    const double a2 = rcs_.a2, b2 = rcs_.b2, c2 = rcs_.c2, inv_sqrt_k = rcs_.inv_sqrt_k;
     // The UAV's attitude at a waypoint, computed on first need.
     struct Attitude {
       double vx, vy, vz, inv_v2, inv_vh, sin_phi, cos_phi;
@@ -379,9 +403,10 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
       }
       return A;
     };
-    for (const auto& rs : radars_)
+    for (const auto& rs : radars_) {
+      cull_pass(boxes, rs.x, rs.y, rs.z, near2);
       for (int c = 0; c < chunks; ++c) {
-        if (box_d2(c, rs.x, rs.y, rs.z) > rs.r2) continue;
+        if (near2[c] > rs.r2) continue;
         const int j0 = std::max(1, c * K), e = std::min(m, (c + 1) * K);
         pairs += e - j0;
         for (int j = j0; j < e; ++j) {
@@ -422,6 +447,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
           radar += 1.0 / (1.0 + radar_.zeta2 * ratio);
         }
       }
+    }
   }
   out.f.radar = radar;
   out.f.missile = missile;
@@ -442,8 +468,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
     }
     for (const auto& r : nfz_)
       for (int c = 0; c < chunks; ++c) {
-        const double* b = bx + 6 * c;
-        if (b[1] <= r.x0 || b[0] >= r.x1 || b[3] <= r.y0 || b[2] >= r.y1) continue;
+        if (bx1[c] <= r.x0 || bx0[c] >= r.x1 || by1[c] <= r.y0 || by0[c] >= r.y1) continue;
         const int k0 = c * K, e = std::min(m, (c + 1) * K);
         pairs += e - k0;
         for (int k = k0; k < e; ++k) {

@@ -61,6 +61,9 @@ class PaperCost final : public CostModel {
  private:
   std::shared_ptr<const Mission> mission_;
   RadarModel radar_;
+  struct RcsTerms {
+    double a2 = 0, b2 = 0, c2 = 0, inv_sqrt_k = 0;  ///< squared semi-axes; 1 / sqrt(π a²b²c²)
+  } rcs_;
   struct RadarSite {
     double x, y, z, r2, inv_r;
     RadarMask mask;
