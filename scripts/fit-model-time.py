@@ -12,6 +12,7 @@ on the relative error, to
   radar_terms        radar terms it computed
   individuals x individual_s   the operator table (a scale on kTableScale)
   heuristic_genes, pair_genes, clone_pairs   (kModelSecondsPer* in engine.hpp)
+  repair             Rpar's own work at its measured rates (a scale on them)
 
 on the first half of the genomes, and checked on the second half; then on
 all. Each row's wall time is first corrected for the machine's drift (its
@@ -32,7 +33,10 @@ import numpy as np
 
 # The fixed part of an evaluation as built (include/evoprog/search/problem.hpp).
 EVALUATION_OVERHEAD_S = 40e-9
-COUNTS = ["evaluations", "threat_pairs", "radar_terms", "table", "heuristic_genes", "pair_genes", "clone_pairs"]
+COUNTS = ["evaluations", "threat_pairs", "radar_terms", "table", "heuristic_genes", "pair_genes", "clone_pairs",
+          "repair"]
+# Rpar's rates as built (include/evoprog/planner/engine.hpp), which "repair" scales.
+REPAIR_GENE_S, REPAIR_MOVE_S = 0.88e-9, 33e-9
 
 
 def main(path):
@@ -46,8 +50,10 @@ def main(path):
     wall = col("wall_s") * np.median(probe) / probe
     evals = col("evaluations")
     static = evals * (col("reference_evaluation_s") - EVALUATION_OVERHEAD_S)
-    counts = {c: col(c) for c in COUNTS if c != "table"}
+    counts = {c: col(c) for c in COUNTS if c not in ("table", "repair")}
     counts["table"] = col("individuals") * col("individual_s")
+    counts["repair"] = (col("repair_genes") * REPAIR_GENE_S + col("repair_moves") * REPAIR_MOVE_S
+                        if "repair_genes" in rows[0] else np.zeros(len(rows)))
     X = np.column_stack([counts[c] for c in COUNTS])
     in_train = np.array([r["genome"] in train for r in rows])
     w = 1 / wall
@@ -79,7 +85,7 @@ def main(path):
     rates = fit(everything)
     summary("fitted on all", static + X @ rates, everything)
     for c, v in zip(COUNTS, rates):
-        unit = "x the table" if c == "table" else "s"
+        unit = "x the table" if c == "table" else "x the rates" if c == "repair" else "s"
         print(f"  {c:16s} {v:.3g} {unit}")
 
 

@@ -10,6 +10,9 @@ individual's work in one generation:
 
   base_a + base_b * genes + sum over the four slots (a_v + b_v * genes + c_v * N)
 
+plus, for a repair (Rpar), its own work counted in genes and moves
+(RepairWork, include/evoprog/planner/engine.hpp), fitted apart.
+
 base_a + base_b * genes is the GA's own line through its two gene counts (at
 40 individuals); a_v and b_v are a variant's difference from that line; c_v
 (per individual of the population) is the difference between 200 and 40
@@ -68,6 +71,35 @@ def main(path):
                 sys.exit(f"{path}: no row for {slot}={v}")
         print(f"// {slot}: {{a, b, c}} per value")
         print(f"inline constexpr SlotRate k{slot}[] = {{{', '.join(entries)}}};")
+    fit_repair(rows, t)
+
+
+def fit_repair(rows, t):
+    """Rpar's own work: a variant's excess over the GA, per individual, as
+    r_gene * repair_genes + r_move * repair_moves (least squares through 0
+    over the three repairs, both gene counts and both population sizes)."""
+    xs, ys = [], []
+    for r in rows:
+        if r["slot"] != "Rpar" or "repair_genes" not in r:
+            continue
+        key = (int(r["genes"]), int(r["population"]))
+        xs.append((float(r["repair_genes"]), float(r["repair_moves"])))
+        ys.append(float(r["individual_s"]) - t[("base", 0)][key])
+    if not xs:
+        return
+    # Normal equations of the 2-parameter fit.
+    s_gg = sum(g * g for g, _ in xs)
+    s_gm = sum(g * m for g, m in xs)
+    s_mm = sum(m * m for _, m in xs)
+    s_gy = sum(g * y for (g, _), y in zip(xs, ys))
+    s_my = sum(m * y for (_, m), y in zip(xs, ys))
+    det = s_gg * s_mm - s_gm * s_gm
+    r_gene = (s_gy * s_mm - s_my * s_gm) / det
+    r_move = (s_my * s_gg - s_gy * s_gm) / det
+    print(f"// Rpar: {len(xs)} rows; residuals (s per individual): "
+          + ", ".join(f"{y - r_gene * g - r_move * m:.2g}" for (g, m), y in zip(xs, ys)))
+    print(f"inline constexpr double kModelSecondsPerRepairGene = {r_gene:.3g};")
+    print(f"inline constexpr double kModelSecondsPerRepairMove = {r_move:.3g};")
 
 
 if __name__ == "__main__":

@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
   vary("Explore", 8, &PlannerSpec::explore);
   vary("So", 4, &PlannerSpec::sort);
   vary("Se", 4, &PlannerSpec::selection);
+  vary("Rpar", 4, &PlannerSpec::repair);
 
   // Every configuration is a variant at a population size and a control-point
   // rule; the runs go round all configurations in turn, so that a change of
@@ -93,7 +94,8 @@ int main(int argc, char** argv) {
         v.spec.individuals = size;
         configs.push_back(v);
       }
-  std::vector<std::vector<double>> per_individual(configs.size()), per_evaluation(configs.size());
+  std::vector<std::vector<double>> per_individual(configs.size()), per_evaluation(configs.size()),
+      repair_genes(configs.size()), repair_moves(configs.size());
   std::vector<int> n(configs.size());
   for (int r = -1; r < runs; ++r)  // r = -1: an untimed first round
     for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -113,18 +115,21 @@ int main(int argc, char** argv) {
       if (r < 0) continue;
       // The rest of the counted work (heuristic individuals, ...) at its reference rates.
       const ModelWork& w = p.model_work();
-      const double other = w.reference_s() - w.individuals * w.individual_s;
-      per_individual[c].push_back((wall - static_cast<double>(p.evaluations()) * eval_s - other) /
-                                  std::max(w.individuals, 1.0));
+      // (The repair's own work stays in: its rates are fitted from these rows.)
+      const double other = w.reference_s() - w.individuals * w.individual_s - w.repair_s();
+      const double individuals = std::max(w.individuals, 1.0);
+      per_individual[c].push_back((wall - static_cast<double>(p.evaluations()) * eval_s - other) / individuals);
       per_evaluation[c].push_back(eval_s);
+      repair_genes[c].push_back(w.repair.genes / individuals);
+      repair_moves[c].push_back(w.repair.moves / individuals);
     }
-  fmt::print("slot,value,control_points,genes,population,individual_s,evaluation_s,runs\n");
-  for (std::size_t c = 0; c < configs.size(); ++c) {
-    auto& pi = per_individual[c];
-    auto& pe = per_evaluation[c];
-    std::sort(pi.begin(), pi.end());
-    std::sort(pe.begin(), pe.end());
-    fmt::print("{},{},{},{},{},{:.6g},{:.6g},{}\n", configs[c].slot, configs[c].value, n[c], 3 * n[c],
-               population_size(configs[c].spec), pi[pi.size() / 2], pe[pe.size() / 2], runs);
-  }
+  fmt::print("slot,value,control_points,genes,population,individual_s,evaluation_s,repair_genes,repair_moves,runs\n");
+  const auto median = [](std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  for (std::size_t c = 0; c < configs.size(); ++c)
+    fmt::print("{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", configs[c].slot, configs[c].value, n[c], 3 * n[c],
+               population_size(configs[c].spec), median(per_individual[c]), median(per_evaluation[c]),
+               median(repair_genes[c]), median(repair_moves[c]), runs);
 }

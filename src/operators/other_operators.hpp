@@ -124,9 +124,12 @@ class Repairer {
   void repair(Individual& ind, const Problem& problem, Rng& rng, const Evaluator& eval, const Better& better);
   /// Random repair: re-draws per call.
   static constexpr int kRandomTries = 3;
+  /// The work done so far besides the evaluations (model time, ModelWork).
+  const RepairWork& work() const { return work_; }
 
  private:
   RepairKind kind_;
+  RepairWork work_;
   Individual trial_, best_;
   std::vector<int> violating_;
 };

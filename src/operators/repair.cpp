@@ -75,9 +75,11 @@ void violating_points(const Problem& problem, std::span<const double> g, std::ve
 
 void Repairer::repair(Individual& ind, const Problem& problem, Rng& rng, const Evaluator& eval, const Better& better) {
   if (kind_ == RepairKind::None || ind.eval.g.total() <= 0) return;
-  violating_points(problem, ind.genes, violating_);
-  if (violating_.empty()) return;
   const Layout& L = problem.layout();
+  violating_points(problem, ind.genes, violating_);
+  work_.genes += L.genes();  // the scan
+  if (violating_.empty()) return;
+  const auto v = static_cast<double>(violating_.size());
   const Mission& ms = problem.mission();
   // A repaired candidate replaces the individual only when the sort says it is better.
   const auto keep_if_better = [&](Individual& cand) {
@@ -91,6 +93,7 @@ void Repairer::repair(Individual& ind, const Problem& problem, Rng& rng, const E
       return;
     case RepairKind::Greedy:
       // One small step per violating point (Δl/2 across, Δh/2 up), each kept when better.
+      work_.genes += v * L.genes(), work_.moves += v;
       for (int i : violating_) {
         trial_.genes = ind.genes;
         move_point(problem, trial_.genes, i, 0.5 * L.dl, 0.5 * L.dh);
@@ -104,6 +107,7 @@ void Repairer::repair(Individual& ind, const Problem& problem, Rng& rng, const E
       // (terrain + safe height .. + 2Δh); the best try is kept when better.
       bool have = false;
       const Frame& f = ms.frame();
+      work_.genes += kRandomTries * L.genes(), work_.moves += kRandomTries * v;
       for (int t = 0; t < kRandomTries; ++t) {
         trial_.genes = ind.genes;
         for (int i : violating_) {
@@ -130,6 +134,7 @@ void Repairer::repair(Individual& ind, const Problem& problem, Rng& rng, const E
       // terrain + safe height; one evaluation.
       trial_.genes = ind.genes;
       const double inf = std::numeric_limits<double>::infinity();
+      work_.genes += L.genes(), work_.moves += 3 * v;
       for (int pass = 0; pass < 3; ++pass)
         for (int i : violating_) move_point(problem, trial_.genes, i, inf, inf);
       problem.canonicalize(trial_.genes);

@@ -225,6 +225,7 @@ void Planner::evolve(Population& pop, int index) {
   // Rpar: an infeasible child is repaired, each trial evaluated and kept when better.
   if (sl.repair) {
     for (std::size_t k = 0; k < nc; ++k) sl.repair->repair(next_[k], *problem_, rng_, eval, better);
+    work_.repair = sl.repair->work();
     if (cut(true)) return;
   }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/planner/engine.hpp"
@@ -142,6 +143,34 @@ TEST(ModelTime, IsTheEvaluationsAndTheCountedWork) {
   EXPECT_DOUBLE_EQ(p.evaluation_model_s(), static_cast<double>(p.evaluations()) * p.problem().reference_evaluation_s() +
                                                p.problem().reference_work_s(p.path_work()));
   EXPECT_DOUBLE_EQ(p.model_time_s(), p.evaluation_model_s() + w.reference_s());
+  EXPECT_EQ(w.repair.genes, 0);  // no Rpar, no repair work
+}
+
+TEST(ModelTime, CountsTheRepairsOwnWork) {
+  // Each repair scans the control points of an infeasible child (3n genes)
+  // and copies its trials (3n genes each), moving or redrawing the violating
+  // points: greedy one trial per point, random kRandomTries trials of all of
+  // them, heuristic one trial with three passes. Priced in ModelWork.
+  const auto cost = cost_of(default_scenario());
+  double genes_per_move[4] = {};
+  for (auto kind : {RepairKind::Greedy, RepairKind::Random, RepairKind::Heuristic}) {
+    PlannerSpec spec = find_planner("ga").spec;
+    spec.repair = kind;
+    Planner p(spec, cost, 3, ClockKind::Model, EndingOverride{EndKind::Generations, 5, 0});
+    p.run();
+    const ModelWork& w = p.model_work();
+    const double genes = p.problem().layout().genes();
+    ASSERT_GT(w.repair.moves, 0) << static_cast<int>(kind);
+    // Whole scans and trials: a multiple of the genes.
+    EXPECT_DOUBLE_EQ(std::fmod(w.repair.genes, genes), 0) << static_cast<int>(kind);
+    EXPECT_DOUBLE_EQ(w.repair_s(),
+                     w.repair.genes * kModelSecondsPerRepairGene + w.repair.moves * kModelSecondsPerRepairMove);
+    EXPECT_DOUBLE_EQ(p.model_time_s(), p.evaluation_model_s() + w.reference_s());
+    genes_per_move[static_cast<int>(kind)] = w.repair.genes / w.repair.moves;
+  }
+  // Greedy copies the genes once per moved point, heuristic once for three
+  // passes over all of them: greedy's trials cost more genes per move.
+  EXPECT_GT(genes_per_move[1], genes_per_move[3]);
 }
 
 }  // namespace

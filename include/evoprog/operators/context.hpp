@@ -15,6 +15,15 @@ struct RunState {
   long evaluations = 0;
 };
 
+/// The repair's (Rpar) own work, besides its evaluations, for model time:
+/// genes of control points scanned for violations plus genes of trials
+/// copied and put back into the representation, and control points moved or
+/// redrawn.
+struct RepairWork {
+  double genes = 0;
+  double moves = 0;
+};
+
 /// The read-only problem, the run's engine and its state.
 struct OperatorContext {
   const Problem& problem;

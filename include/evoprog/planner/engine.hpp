@@ -47,6 +47,13 @@ enum class ClockKind { Wall, Model };
 inline constexpr double kModelSecondsPerHeuristicGene = 21e-9;
 inline constexpr double kModelSecondsPerPairGene = 1.3e-9;
 inline constexpr double kModelSecondsPerClonePair = 1.9e-9;
+/// Rpar's own work besides its evaluations (RepairWork): per gene of the
+/// control points scanned for violations and of the trials copied and put
+/// back into the representation, and per control point moved or redrawn
+/// (terrain, zones). Measured by build/bin/evoprog_operator_rates with
+/// scripts/fit-operator-rates.py (docs/speed.md "The repair's own work").
+inline constexpr double kModelSecondsPerRepairGene = 0.88e-9;
+inline constexpr double kModelSecondsPerRepairMove = 33e-9;
 
 /// Reference time of one individual in one generation of a planner with
 /// `genes` genes: the work of its Exploit, Explore, So and Se operators (a
@@ -61,10 +68,14 @@ struct ModelWork {
   double heuristic_genes = 0;  ///< genes of heuristic individuals (initial population, restarts, injection)
   double pair_genes = 0;       ///< antibody: genes of the pairwise distances
   double clone_pairs = 0;      ///< forbid clones: pairs compared
+  RepairWork repair;           ///< Rpar: genes scanned and copied, points moved
   /// Reference seconds of this work.
   double reference_s() const {
     return individuals * individual_s + heuristic_genes * kModelSecondsPerHeuristicGene +
-           pair_genes * kModelSecondsPerPairGene + clone_pairs * kModelSecondsPerClonePair;
+           pair_genes * kModelSecondsPerPairGene + clone_pairs * kModelSecondsPerClonePair + repair_s();
+  }
+  double repair_s() const {
+    return repair.genes * kModelSecondsPerRepairGene + repair.moves * kModelSecondsPerRepairMove;
   }
 };
 
