@@ -1,12 +1,14 @@
 // The data behind the per-operator rates of model time (docs/speed.md "The
-// operators' work, slot by slot"): the on-board GA and every variant of it
-// that changes one slot (Exploit, Explore, So, Se), run with evaluations made
-// nearly free (a cost model of a few operations per waypoint on the polyline
-// "smoother"), so that the wall time of a run is its operators' work. One CSV
-// row per variant and control-point count: the wall time per individual and
-// generation (the median of the runs, the evaluations' measured time taken
-// out), at 40 and 200 individuals. scripts/fit-operator-rates.py turns them
-// into the table of src/planner/model_rates.cpp.
+// operators' work, slot by slot", "The repair's own work"): the on-board GA
+// and every variant of it that changes one slot (Exploit, Explore, So, Se,
+// Rpar), run with evaluations made nearly free (a cost model of a few
+// operations per waypoint on the polyline "smoother"), so that the wall time
+// of a run is its operators' work. One CSV row per variant and control-point
+// count: the wall time per individual and generation (the median of the runs,
+// the evaluations' measured time taken out), at 40 and 200 individuals, and
+// the repair's counted work per individual. scripts/fit-operator-rates.py
+// turns them into the table of src/planner/model_rates.cpp and the repair's
+// rates in include/evoprog/planner/engine.hpp.
 //   build/bin/evoprog_operator_rates [RUNS=7] > operators.csv
 #include <fmt/format.h>
 
