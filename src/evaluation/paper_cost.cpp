@@ -93,60 +93,67 @@ double PaperCost::landing_length(double total) const {
 
 namespace {
 
-/// Per segment: 3-D length, and slope minus the climb limit and glide limit
-/// minus slope at the segment's starting height. A plain array pass with
-/// restrict pointers, so that the compiler vectorises it.
-EVOPROG_VECTOR_CLONES void segment_pass(const double* __restrict X, const double* __restrict Y,
-                                        const double* __restrict Z, int m, double tiny, double* __restrict seg,
-                                        double* __restrict cv, double* __restrict gv) {
-  for (int k = 0; k < m - 1; ++k) {
-    const double dx = X[k + 1] - X[k], dy = Y[k + 1] - Y[k], dz = Z[k + 1] - Z[k];
-    const double h2 = dx * dx + dy * dy;
-    seg[k] = std::sqrt(h2 + dz * dz);
-    const double hh = std::sqrt(h2);
-    const double slope = dz / (hh > tiny ? hh : tiny);
-    const double z = Z[k];
-    cv[k] = slope - (-1.5377e-10 * z * z - 2.6997e-5 * z + 0.4211);
-    gv[k] = (2.5063e-9 * z * z - 6.3014e-6 * z - 0.3257) - slope;
-  }
+/// Segment k: 3-D length, and slope minus the climb limit and glide limit
+/// minus slope at the segment's starting height.
+inline void segment_terms(double dx, double dy, double dz, double z, double tiny, double& seg, double& cv, double& gv) {
+  const double h2 = dx * dx + dy * dy;
+  seg = std::sqrt(h2 + dz * dz);
+  const double hh = std::sqrt(h2);
+  const double slope = dz / (hh > tiny ? hh : tiny);
+  cv = slope - (-1.5377e-10 * z * z - 2.6997e-5 * z + 0.4211);
+  gv = (2.5063e-9 * z * z - 6.3014e-6 * z - 0.3257) - slope;
 }
 
-/// Per interior waypoint: the turning angle between the heading a and the
-/// direction to the goal b (eq. `turning_angle`), as atan2(|a × b|, a · b):
-/// no square root, one division; 0 where either is degenerate.
-EVOPROG_VECTOR_CLONES void turning_pass(const double* __restrict X, const double* __restrict Y, int m, double tiny,
-                                        double* __restrict tv) {
+/// The turning angle at a waypoint between the heading a (the segment into
+/// it) and the direction to the goal b (eq. `turning_angle`), as
+/// atan2(|a × b|, a · b): no square root, one division; 0 where either is
+/// degenerate.
+inline double turning_angle(double ax, double ay, double bx, double by, double eps) {
+  const double dot = ax * bx + ay * by, cross = std::abs(ax * by - ay * bx), adot = std::abs(dot);
+  // |a|²|b|² = dot² + cross²: the same test of degeneracy as the norms'.
+  const double ok = dot * dot + cross * cross > eps ? 1.0 : 0.0;
+  const double lo = std::min(cross, adot), hi = std::max(cross, adot);
+  const double t = lo / (hi > 0 ? hi : 1.0), s = t * t;
+  // atan(t) on [0, 1] as t·P(t²), P of degree 9 fitted to the minimax error
+  // (≤ 9·10⁻¹⁰ rad; scripts/fit-atan.py), branch-free so that the loop vectorises.
+  const double p =
+      ((((((((-0.0015093030059131624 * s + 0.009567339658736948) * s - 0.02849077530625476) * s + 0.05502810076102567) *
+               s -
+           0.08213761725054662) *
+              s +
+          0.10878009962751982) *
+             s -
+         0.14247222693255057) *
+            s +
+        0.19996436816340377) *
+           s -
+       0.3333318037723456) *
+          s +
+      0.999999980560421;
+  double r = t * p;
+  r = cross > adot ? 0.5 * std::numbers::pi - r : r;
+  r = dot < 0 ? std::numbers::pi - r : r;
+  return ok * r;
+}
+
+/// Per segment k = 0..m-2 its terms (segment_terms), and per interior
+/// waypoint i = k + 1 its turning (the segment into it is segment k), in one
+/// plain array pass with restrict pointers that the compiler vectorises: the
+/// two share the segment's differences, and their square roots and divisions
+/// overlap.
+EVOPROG_VECTOR_CLONES void segment_pass(const double* __restrict X, const double* __restrict Y,
+                                        const double* __restrict Z, int m, double tiny, double* __restrict seg,
+                                        double* __restrict cv, double* __restrict gv, double* __restrict tv) {
   const double gx = X[m - 1], gy = Y[m - 1];
   const double eps = tiny * tiny * tiny * tiny;
-  for (int i = 1; i < m - 1; ++i) {
-    const double ax = X[i] - X[i - 1], ay = Y[i] - Y[i - 1];
-    const double bx = gx - X[i], by = gy - Y[i];
-    const double dot = ax * bx + ay * by, cross = std::abs(ax * by - ay * bx), adot = std::abs(dot);
-    // |a|²|b|² = dot² + cross²: the same test of degeneracy as the norms'.
-    const double ok = dot * dot + cross * cross > eps ? 1.0 : 0.0;
-    const double lo = std::min(cross, adot), hi = std::max(cross, adot);
-    const double t = lo / (hi > 0 ? hi : 1.0), s = t * t;
-    // atan(t) on [0, 1] as t·P(t²), P of degree 9 fitted to the minimax error
-    // (≤ 9·10⁻¹⁰ rad; scripts/fit-atan.py), branch-free so that the loop vectorises.
-    const double p = ((((((((-0.0015093030059131624 * s + 0.009567339658736948) * s - 0.02849077530625476) * s +
-                           0.05502810076102567) *
-                              s -
-                          0.08213761725054662) *
-                             s +
-                         0.10878009962751982) *
-                            s -
-                        0.14247222693255057) *
-                           s +
-                       0.19996436816340377) *
-                          s -
-                      0.3333318037723456) *
-                         s +
-                     0.999999980560421;
-    double r = t * p;
-    r = cross > adot ? 0.5 * std::numbers::pi - r : r;
-    r = dot < 0 ? std::numbers::pi - r : r;
-    tv[i] = ok * r;
+  int k = 0;
+  for (; k < m - 2; ++k) {
+    const double dx = X[k + 1] - X[k], dy = Y[k + 1] - Y[k], dz = Z[k + 1] - Z[k];
+    segment_terms(dx, dy, dz, Z[k], tiny, seg[k], cv[k], gv[k]);
+    tv[k + 1] = turning_angle(dx, dy, gx - X[k + 1], gy - Y[k + 1], eps);
   }
+  for (; k < m - 1; ++k)
+    segment_terms(X[k + 1] - X[k], Y[k + 1] - Y[k], Z[k + 1] - Z[k], Z[k], tiny, seg[k], cv[k], gv[k]);
 }
 
 /// The sums and maxima of one path. Each runs in four lanes (lane l takes the
@@ -274,8 +281,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   // Segments (plain array passes, which the compiler vectorises): 3-D length
   // (eq. `length`) and the slope against the climb and glide limits at the
   // height where the segment starts (eqs. `climbing`, `gliding`, `s_k`).
-  segment_pass(X, Y, Z, m, tiny, seg, cv, gv);
-  turning_pass(X, Y, m, tiny, tv);
+  segment_pass(X, Y, Z, m, tiny, seg, cv, gv, tv);
 
   // The ground under every waypoint, in one vectorised pass.
   terrain.heights_at(X, Y, m, G);
