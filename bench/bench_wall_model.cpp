@@ -71,6 +71,9 @@ void BM_WallVsModel(benchmark::State& state) {
   std::vector<double> probes;
   for (const auto& r : rows) probes.push_back(r.probe_ratio);
   state.counters["probe_p90_over_p10"] = percentile(probes, 0.9) / std::max(percentile(probes, 0.1), 1e-12);
+  // Which speed mode the machine was in: the on-board GA's own wall/model
+  // (about 0.83 in the fast mode of the project's VM, docs/speed.md).
+  state.counters["probe_median"] = percentile(probes, 0.5);
   if (worst)
     state.SetLabel(fmt::format("worst {} on {}: wall {:.2f} ms, model {:.2f} ms", genome_to_hex(worst->genome),
                                worst->scenario, worst->wall_median_s * 1e3, worst->model_median_s * 1e3));
