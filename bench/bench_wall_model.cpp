@@ -2,8 +2,10 @@
 // genomes on case1..case4 and the paper's maps (data/paper/*.json), each run
 // under the model clock to 10 ms of model time; the wall median over the model
 // median per genome and map. Counters: the worst and median ratio and the share
-// within 20 %; the label names the worst genome. EVOPROG_WALL_GENOMES (200 by
-// default) sets the genomes. Run on a quiet machine:
+// within 20 %; the label names the worst genome. /calibrated:0 at the
+// reference rates, /calibrated:1 at this machine's (calibrate(), as `evolve
+// --calibrate`). EVOPROG_WALL_GENOMES (200 by default) sets the genomes. Run
+// on a quiet machine:
 //   build/bench/evoprog_bench --benchmark_filter=WallVsModel
 #include <benchmark/benchmark.h>
 
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "evoprog/bench/latency.hpp"
+#include "evoprog/planner/calibration.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
@@ -46,11 +49,19 @@ double share_within_20pct(const std::vector<double>& ratios) {
          static_cast<double>(std::max<std::size_t>(1, ratios.size()));
 }
 
+/// The sweep at the reference rates (state.range(0) = 0) or at this
+/// machine's, measured by calibrate() before it (1: what `evolve --calibrate`
+/// gives a planner).
 void BM_WallVsModel(benchmark::State& state) {
   WallModelOptions opt;
   if (const char* g = std::getenv("EVOPROG_WALL_GENOMES")) opt.genomes = std::max(1, std::atoi(g));
   const auto missions = sweep_missions();
   std::vector<WallModelRow> rows;
+  if (state.range(0) == 1) {
+    opt.rates = calibrate().rates;
+    state.counters["evaluation_scale"] = opt.rates.evaluation_scale;
+    state.counters["operator_scale"] = opt.rates.operator_scale;
+  }
   for (auto _ : state) rows = wall_model_sweep(missions, opt);
   std::vector<double> ratios;
   const WallModelRow* worst = nullptr;
@@ -78,6 +89,6 @@ void BM_WallVsModel(benchmark::State& state) {
     state.SetLabel(fmt::format("worst {} on {}: wall {:.2f} ms, model {:.2f} ms", genome_to_hex(worst->genome),
                                worst->scenario, worst->wall_median_s * 1e3, worst->model_median_s * 1e3));
 }
-BENCHMARK(BM_WallVsModel)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_WallVsModel)->Arg(0)->Arg(1)->ArgName("calibrated")->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -104,6 +104,8 @@ std::vector<WallModelRow> wall_model_sweep(
   for (int g = 0; g < options.genomes; ++g) {
     const std::uint64_t genome = wall_model_genome(options.seed, g);
     ResolvedPlanner planner = resolve_planner({.genome = genome});
+    planner.planner = std::make_shared<const GenomePlanner>(planner.name, decode(genome), StopCondition{},
+                                                            ClockKind::Wall, options.rates);
     const double probe = options.probe ? wall_model_probe() : 0;
     for (const auto& [name, cost] : costs) {
       LatencyOptions lo;
@@ -111,7 +113,7 @@ std::vector<WallModelRow> wall_model_sweep(
       lo.first_seed = 1;
       lo.budget = budget;
       const LatencyReport lr = measure_latency(planner, cost, lo);
-      WallModelRow row{genome, name, lr.wall_p50_s, lr.model_p50_s, 0, probe};
+      WallModelRow row{genome, name, lr.wall_p50_s, lr.model_p50_s, 0, lr.mean_evaluations, probe};
       row.ratio = row.model_median_s > 0 ? row.wall_median_s / row.model_median_s : 0;
       rows.push_back(row);
     }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evoprog/api/plan.hpp"
+#include "evoprog/bench/latency.hpp"
 #include "evoprog/core/error.hpp"
 #include "evoprog/planner/calibration.hpp"
 #include "evoprog/registry/planners.hpp"
@@ -88,6 +89,30 @@ TEST(Calibration, ModelTimeFollowsTheRates) {
   b.run();
   EXPECT_EQ(a.best().genes, b.best().genes);
   EXPECT_DOUBLE_EQ(b.model_time_s(), 2 * a.model_time_s());
+}
+
+TEST(Calibration, TheWallModelSweepRunsUnderItsRates) {
+  // BM_WallVsModel/calibrated:1 gives the sweep this machine's rates: each
+  // genome then runs to the same model time, at four times the rates, in a
+  // quarter of the work.
+  const auto cost =
+      make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario())));
+  const std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>> maps{{"default", cost}};
+  WallModelOptions ref;
+  ref.genomes = 2, ref.runs = 1, ref.probe = false;
+  WallModelOptions fast = ref;
+  fast.rates = {4, 4};
+  const auto a = wall_model_sweep(maps, ref), b = wall_model_sweep(maps, fast);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].genome, b[k].genome);
+    // Both end at about the sweep's 10 ms of model time (a generation past it at most).
+    EXPECT_GT(b[k].model_median_s, 0.5 * ref.model_seconds);
+    // A quarter of the work (a generation more or less at the bound).
+    EXPECT_LT(b[k].mean_evaluations, 0.4 * a[k].mean_evaluations) << k;
+    EXPECT_GT(b[k].mean_evaluations, 0.1 * a[k].mean_evaluations) << k;
+  }
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ struct WallModelRow {
   std::string scenario;
   double wall_median_s = 0, model_median_s = 0;
   double ratio = 0;  ///< wall_median_s / model_median_s
+  double mean_evaluations = 0;
   /// The machine's speed when the row was measured: wall_model_probe() taken
   /// just before the genome's rows (0 without WallModelOptions::probe).
   double probe_ratio = 0;
@@ -66,6 +67,10 @@ struct WallModelOptions {
   /// Time wall_model_probe() before each genome, so that a reader can take out
   /// the drift of a machine whose speed changes during the sweep (a shared VM).
   bool probe = true;
+  /// The rates of the planners' model clock: the reference's, or this
+  /// machine's from calibrate() (planner/calibration.hpp), as `evolve
+  /// --calibrate` writes them into a planner file.
+  ModelRates rates;
 };
 
 /// The wall time over the model time of a fixed workload (the on-board GA for
