@@ -34,8 +34,7 @@ int main(int argc, char** argv) {
   fmt::print(
       "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
       "individual_s,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,radar_terms,m,sites,"
-      "zones,"
-      "probe_ratio\n");
+      "zones,probe_ratio\n");
   for (int g = 0; g < genomes; ++g) {
     const std::uint64_t genome = wall_model_genome(1, g);
     const PlannerSpec spec = decode(genome);

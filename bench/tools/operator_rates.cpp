@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "evoprog/bench/latency.hpp"
 #include "evoprog/core/memory.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/planner/engine.hpp"
@@ -126,12 +127,8 @@ int main(int argc, char** argv) {
       repair_moves[c].push_back(w.repair.moves / individuals);
     }
   fmt::print("slot,value,control_points,genes,population,individual_s,evaluation_s,repair_genes,repair_moves,runs\n");
-  const auto median = [](std::vector<double>& v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
   for (std::size_t c = 0; c < configs.size(); ++c)
     fmt::print("{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", configs[c].slot, configs[c].value, n[c], 3 * n[c],
-               population_size(configs[c].spec), median(per_individual[c]), median(per_evaluation[c]),
-               median(repair_genes[c]), median(repair_moves[c]), runs);
+               population_size(configs[c].spec), percentile(per_individual[c], 0.5), percentile(per_evaluation[c], 0.5),
+               percentile(repair_genes[c], 0.5), percentile(repair_moves[c], 0.5), runs);
 }

@@ -103,9 +103,10 @@ std::vector<WallModelRow> wall_model_sweep(
   budget.ending = EndingOverride{EndKind::Time, 0, options.model_seconds};
   for (int g = 0; g < options.genomes; ++g) {
     const std::uint64_t genome = wall_model_genome(options.seed, g);
-    ResolvedPlanner planner = resolve_planner({.genome = genome});
-    planner.planner = std::make_shared<const GenomePlanner>(planner.name, decode(genome), StopCondition{},
-                                                            ClockKind::Wall, options.rates);
+    // As resolve_planner gives a genome, under the sweep's model rates.
+    const ResolvedPlanner planner{std::make_shared<const GenomePlanner>("genome", decode(genome), StopCondition{},
+                                                                        ClockKind::Wall, options.rates),
+                                  "genome", genome_to_string(genome)};
     const double probe = options.probe ? wall_model_probe() : 0;
     for (const auto& [name, cost] : costs) {
       LatencyOptions lo;
