@@ -18,7 +18,7 @@ namespace evoprog::cli {
 namespace {
 
 struct BenchArgs {
-  int runs = 100, anytime_runs = 0, threads = 0;
+  int runs = 100, anytime_runs = 0, threads = 0, evolve_missions = 1;
   std::string budget = "60s", output = "bench-results", data;
   std::uint64_t seed = 1;
   std::vector<std::string> planners;
@@ -50,6 +50,9 @@ int run_bench(const std::string& suite, const BenchArgs& a, const std::string& c
   o.planners = a.planners;
   o.command = command;
   o.view = a.view;
+  if (a.evolve_missions < 1)
+    throw ConfigError(fmt::format("--evolve-missions {}: at least 1 (the map's own mission)", a.evolve_missions));
+  o.evolve_missions = a.evolve_missions;
   const bool tty = isatty(fileno(stderr)) != 0;
   std::size_t width = 0;
   if (!a.quiet)
@@ -112,6 +115,11 @@ BenchCommand add_bench(CLI::App& app) {
                   "Small sizes (4 runs, 3 anytime runs, 6 s of evolution): a few minutes on 2 cores");
     sub->add_flag("--view", a.view, "Also write a 3-D view (view-MAP.html) of each map's paths beside its map");
     sub->add_flag("-q,--quiet", a.quiet, "No progress line");
+    if (name == "missions" || name == "all")
+      sub->add_option("--evolve-missions", a.evolve_missions,
+                      "missions suite: EP evolves each map's planner on its own mission and K-1 random ones (seeds "
+                      "apart from the flown missions)")
+          ->capture_default_str();
     cmd.suites.push_back(sub);
   }
   cmd.run = [args, suites = cmd.suites]() {

@@ -313,6 +313,16 @@ std::uint64_t run_seed(const SuiteOptions& opt, std::uint64_t scenario_tag, int 
   return derive_seed(opt.seed, {0x42454E43ULL, scenario_tag, static_cast<std::uint64_t>(run)});
 }
 
+/// The budget of the equal-time and anytime runs: the running-time ending
+/// criterion at s seconds of wall time (docs/bench.md, "Budgets").
+PlanBudget timed(double s) {
+  PlanBudget b;
+  b.ending = EndingOverride{EndKind::Time, 0, s};
+  b.clock = ClockKind::Wall;
+  b.extra.max_evaluations = 1L << 40;  // peers: the time limit alone, not their default evaluation budget
+  return b;
+}
+
 // ---------------------------------------------------------------- summaries
 
 struct Summary {
@@ -507,9 +517,19 @@ class SuiteRun {
   Evolved evolve(const std::shared_ptr<const Scenario>& sc, const std::shared_ptr<const CostModel>& cost,
                  const std::string& label, bool uniform, std::uint64_t tag) {
     const std::string phase = uniform ? "evolve (uniform)" : "evolve";
-    const auto key = sc->name + (uniform ? "/uniform" : "");
+    // --evolve-missions K (the missions suite): the map's own mission and K-1
+    // random ones, on seeds apart from the missions it is flown on.
+    const int k_missions = suite_ == "missions" ? std::max(1, opt_.evolve_missions) : 1;
+    const auto key =
+        sc->name + (uniform ? "/uniform" : "") + (k_missions > 1 ? fmt::format("/{} missions", k_missions) : "");
     if (auto it = evolved_cache().find(key); it != evolved_cache().end()) return it->second;
-    Evolved e = evolve_on({cost}, {sc->name, label}, opt_, uniform ? uniform_fields() : FixedFields{},
+    std::vector<std::shared_ptr<const CostModel>> missions{cost};
+    for (int k = 1; k < k_missions; ++k) {
+      const auto [start, goal] =
+          random_start_goal(*sc, derive_seed(opt_.seed, {0x45564D49ULL, tag, static_cast<std::uint64_t>(k)}));
+      missions.push_back(make_cost_model(std::make_shared<const Mission>(sc, start, goal)));
+    }
+    Evolved e = evolve_on(missions, {sc->name, label}, opt_, uniform ? uniform_fields() : FixedFields{},
                           derive_seed(opt_.seed, {0x45564F4CULL, tag, uniform ? 1ULL : 0ULL}), [&](double s) {
                             fraction_ = (uniform ? 0.25 : 0.0) + 0.25 * std::min(1.0, s / opt_.evolve_budget_s);
                             report(label, phase, static_cast<long>(s), static_cast<long>(opt_.evolve_budget_s));
@@ -582,13 +602,6 @@ class SuiteRun {
       const double t_equal = ep_wall.empty() ? 0.05 : stats::quartiles(ep_wall).median;
       equal_time_[d.label] = t_equal;
       jobs.clear();
-      const auto timed = [](double s) {
-        PlanBudget b;
-        b.ending = EndingOverride{EndKind::Time, 0, s};
-        b.clock = ClockKind::Wall;
-        b.extra.max_evaluations = 1L << 40;  // peers: the time limit alone, not their default evaluation budget
-        return b;
-      };
       for (const Row& r : rs) {
         if (r.name != "EP")
           for (int k = 0; k < opt_.runs; ++k)
@@ -708,35 +721,73 @@ class SuiteRun {
       auto sc = load_def(d, opt_);
       auto cost = make_cost_model(std::make_shared<const Mission>(sc));
       labels_.push_back(d.label);
-      // Evolved once per map on its own mission (scenario-specific), then flown on random missions.
+      // Evolved once per map (scenario-specific) on its own mission, and with
+      // --evolve-missions K on K-1 random ones besides; then flown on the random missions.
       const Evolved ep = evolve(sc, cost, d.label, false, si);
-      const Row ga = registry_row(find_planner("ga")), epr = ep_row(ep);
-      planner_names_ = {"ga", "EP"};
+      // The original, the --planner rows, EP.
+      std::vector<Row> rs{registry_row(find_planner("ga"))};
+      if (!opt_.planners.empty())
+        for (const Row& r : rows_)
+          if (r.name != "ga") rs.push_back(r);
+      rs.push_back(ep_row(ep));
+      planner_names_.clear();
+      for (const Row& r : rs) planner_names_.push_back(r.name);
       std::vector<Job> jobs;
+      std::vector<std::shared_ptr<const CostModel>> mcosts;
+      const auto record = [&](const Row& r, const std::string& mode, double limit, int k) {
+        const Mission& m = mcosts[static_cast<std::size_t>(k)]->mission();
+        RunRecord rec;
+        rec.suite = suite_;
+        rec.scenario = d.label;
+        rec.planner = r.name;
+        rec.mode = mode;
+        rec.limit_s = limit;
+        rec.run = k;
+        rec.seed = run_seed(opt_, si, k);
+        rec.start_x = m.start().x;
+        rec.start_y = m.start().y;
+        rec.goal_x = m.goal().x;
+        rec.goal_y = m.goal().y;
+        return rec;
+      };
       for (int k = 0; k < opt_.runs; ++k) {
         const auto [start, goal] =
             random_start_goal(*sc, derive_seed(opt_.seed, {0x4D495353ULL, si, static_cast<std::uint64_t>(k)}));
-        auto mcost = make_cost_model(std::make_shared<const Mission>(sc, start, goal));
-        for (const Row* r : {&ga, &epr}) {
-          RunRecord rec;
-          rec.suite = suite_;
-          rec.scenario = d.label;
-          rec.planner = r->name;
-          rec.mode = "native";
-          rec.run = k;
-          rec.seed = run_seed(opt_, si, k);
-          rec.start_x = start.x;
-          rec.start_y = start.y;
-          rec.goal_x = goal.x;
-          rec.goal_y = goal.y;
-          jobs.push_back(make_job(r->native.get(), mcost, PlanBudget{}, rec));
-        }
+        mcosts.push_back(make_cost_model(std::make_shared<const Mission>(sc, start, goal)));
+        for (const Row& r : rs)
+          jobs.push_back(make_job(r.native.get(), mcosts.back(), PlanBudget{}, record(r, "native", 0, k)));
       }
       run_jobs(jobs, opt_.threads, [&](long a, long b) {
-        fraction_ = 0.25 + 0.75 * static_cast<double>(a) / static_cast<double>(b);
+        fraction_ = 0.25 + 0.5 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: random missions", a, b);
       });
+      std::vector<double> ep_wall;
+      for (auto& j : jobs) {
+        if (j.rec.planner == "EP") ep_wall.push_back(j.rec.wall_s);
+        runs_.push_back(j.rec);
+      }
+      // Equal time (a comparison counts only at equal budgets): every other row
+      // on the same missions, given EP's median wall time through the
+      // running-time ending criterion; EP's native runs stand in its row, as in run_maps.
+      const double t_equal = ep_wall.empty() ? 0.05 : stats::quartiles(ep_wall).median;
+      equal_time_[d.label] = t_equal;
+      jobs.clear();
+      for (const Row& r : rs)
+        if (r.name != "EP")
+          for (int k = 0; k < opt_.runs; ++k)
+            jobs.push_back(make_job(r.native.get(), mcosts[static_cast<std::size_t>(k)], timed(t_equal),
+                                    record(r, "equal-time", t_equal, k)));
+      run_jobs(jobs, opt_.threads, [&](long a, long b) {
+        fraction_ = 0.75 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
+        report(d.label, "runs: equal time", a, b);
+      });
       for (auto& j : jobs) runs_.push_back(j.rec);
+      for (const auto* r : select(runs_, d.label, "EP", "native")) {
+        RunRecord c = *r;
+        c.mode = "equal-time";
+        c.limit_s = t_equal;
+        runs_.push_back(c);
+      }
       std::vector<BoxSeries> box;
       for (const auto& name : planner_names_)
         box.push_back({name, summarise(select(runs_, d.label, name, "native")).fitness});
@@ -755,12 +806,17 @@ class SuiteRun {
     h += fmt::format("- evoprog {}, {}, {}\n", EVOPROG_VERSION, today(), machine_text());
     h += fmt::format(
         "- master seed {}; {} runs per planner, map and budget{}; EP's evolution {:.0f} s per map and budget mode "
-        "(cluster 16, model time, on the map's own mission), threads {}{}\n",
+        "(cluster 16, model time, {}), threads {}{}\n",
         opt_.seed, opt_.runs,
         suite_ == "missions"
             ? ""
             : fmt::format(", {} per anytime limit", opt_.anytime_runs > 0 ? opt_.anytime_runs : opt_.runs),
-        opt_.evolve_budget_s, opt_.threads == 0 ? std::string("all cores") : std::to_string(opt_.threads),
+        opt_.evolve_budget_s,
+        suite_ == "missions" && opt_.evolve_missions > 1
+            ? fmt::format("on the map's own mission and {} random ones apart from those flown",
+                          opt_.evolve_missions - 1)
+            : std::string("on the map's own mission"),
+        opt_.threads == 0 ? std::string("all cores") : std::to_string(opt_.threads),
         opt_.quick ? "; **quick run: sizes too small for conclusions**" : "");
     h += fmt::format("- peers built: {}\n", peers_text());
     h += "- every run's seed, budget and result: `runs.csv`; budgets and statistics: docs/bench.md\n\n";
@@ -873,25 +929,33 @@ class SuiteRun {
     md +=
         "| map | paper: original constraint | fitness | time s | paper: evolved constraint | fitness | time s | ours: "
         "original "
-        "constraint | F | time ms | SR % | ours: evolved constraint | F | time ms | SR % "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "constraint | F | time ms | SR % | ours: evolved constraint | F | time ms | SR % | ours: original at EP's "
+        "time: constraint | F | SR % "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& d : mission_maps()) {
       const Summary o = summarise(select(runs_, d.label, "ga", "native"));
       const Summary e = summarise(select(runs_, d.label, "EP", "native"));
+      const Summary t = summarise(select(runs_, d.label, "ga", "equal-time"));
       const PaperPair& p = *d.paper;
       md += fmt::format(
           "| {} | {} | {:.2f} | {:.2f} | {} | {:.2f} | {:.2f} | {:.3g} | {:.3f} | {:.1f} | {} | {:.3g} | {:.3f} | "
-          "{:.1f} | {} |\n",
+          "{:.1f} | {} | {:.3g} | {:.3f} | {} |\n",
           d.label, p.original_constraint, p.original_fitness, p.original_time, p.evolved_constraint, p.evolved_fitness,
           p.evolved_time, o.mean_violation, o.mean_f, 1e3 * o.mean_wall, pct(o.sr), e.mean_violation, e.mean_f,
-          1e3 * e.mean_wall, pct(e.sr));
+          1e3 * e.mean_wall, pct(e.sr), t.mean_violation, t.mean_f, pct(t.sr));
     }
     md +=
         "\n(The paper's columns are the paper's figures; ours were measured in this run. The evolved planner of each "
-        "map "
-        "was evolved once on the map's own start and goal, then flown on the random missions.)\n\n";
+        "map was evolved once on the map's own start and goal (and the random missions the header names, if any), "
+        "then flown on the random missions. \"At EP's "
+        "time\": the original on the same missions, given the median wall time of EP's runs on the map through the "
+        "running-time ending criterion.)\n\n";
     for (const auto& d : mission_maps()) {
-      md += fmt::format("## {}\n\n", d.label) + stats_table(runs_, d.label, planner_names_, "native") + "\n";
+      md += fmt::format("## {}\n\n### native budgets\n\n", d.label) +
+            stats_table(runs_, d.label, planner_names_, "native") + "\n";
+      md += fmt::format("### equal time: every other row given EP's median wall time, {:.1f} ms\n\n",
+                        1e3 * equal_time_[d.label]) +
+            stats_table(runs_, d.label, planner_names_, "equal-time") + "\n";
       md += fmt::format("Figure: [F over the missions](box-{}.svg)\n\n", slug(d.label));
     }
     write_text("report.md", md);

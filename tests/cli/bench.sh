@@ -27,6 +27,22 @@ modes = {m for _, p, m in per if p == "tuned"}
 if planners != {"tuned", "EP"} or modes != {"native", "uniform", "equal-time", "anytime"}:
     print("FAIL planner file row:", planners, modes); sys.exit(1)
 PY
+# The missions suite: --planner rows fly the missions too (native and at EP's time), and
+# --evolve-missions K evolves each map's planner on its own mission and K-1 random ones.
+check_fails "no evolve missions" "$ep bench missions --evolve-missions 0 --output $tmp/x" "--evolve-missions 0"
+check "missions rows" "$ep bench missions --quick --runs 2 --budget 1s --planner jade --evolve-missions 3 --threads 2 --output $tmp/m -q"
+python3 - "$tmp/m/missions" <<'PY' || fail=1
+import csv, glob, json, os, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(d, "runs.csv"))))
+got = {(r["planner"], r["mode"]) for r in rows}
+want = {(p, m) for p in ("ga", "jade", "EP") for m in ("native", "equal-time")}
+if got != want: print("FAIL missions rows:", sorted(got)); sys.exit(1)
+files = glob.glob(os.path.join(d, "*-evolved.json"))
+if len(files) != 4 or any(json.load(open(f))["missions"] != 3 for f in files):
+    print("FAIL --evolve-missions 3: planner files", [(f, json.load(open(f))["missions"]) for f in files]); sys.exit(1)
+if "and 2 random ones" not in open(os.path.join(d, "report.md")).read(): print("FAIL report lacks the evolution's missions"); sys.exit(1)
+PY
 # Every suite, tiny: one run per budget, one anytime run per limit, 1 s of evolution, GA and EP only.
 check "bench all" "$ep bench all --quick --runs 1 --anytime-runs 1 --budget 1s --planner ga --threads 2 --view --output $tmp/b -q"
 python3 - "$tmp/b" <<'PY' || fail=1
@@ -46,8 +62,19 @@ for suite, maps in expected.items():
     for r in rows:
         if not r["seed"].isdigit() or float(r["wall_s"]) <= 0 or r["success"] not in "01": fail(f"{suite}: bad row {r}")
     modes = {r["mode"] for r in rows}
-    want = {"native"} if suite == "missions" else {"native", "uniform", "equal-time", "anytime"}
+    want = {"native", "equal-time"} if suite == "missions" else {"native", "uniform", "equal-time", "anytime"}
     if modes != want: fail(f"{suite}: modes {modes}")
+    if suite == "missions":
+        # The original at EP's time flies the same missions, under one limit per map: EP's median wall time.
+        for m in {r["scenario"] for r in rows}:
+            ends = lambda mode: sorted((r["run"], r["start_x"], r["goal_y"]) for r in rows
+                                       if r["scenario"] == m and r["planner"] == "ga" and r["mode"] == mode)
+            if ends("native") != ends("equal-time"): fail(f"missions {m}: equal-time missions differ from native")
+            lim = {float(r["limit_s"]) for r in rows if r["scenario"] == m and r["mode"] == "equal-time"}
+            walls = sorted(float(r["wall_s"]) for r in rows if r["scenario"] == m and r["planner"] == "EP" and r["mode"] == "native")
+            n = len(walls)
+            med = (walls[(n - 1) // 2] + walls[n // 2]) / 2
+            if len(lim) != 1 or abs(lim.pop() - med) > 2e-5 * med: fail(f"missions {m}: limit {lim} is not EP's median {med}")
     if suite != "missions":
         # Per map and planner: native + uniform + equal-time (1 run each) + 6 anytime limits.
         per = {}

@@ -35,7 +35,8 @@ struct SuiteOptions {
   std::vector<double> anytime_s{0.005, 0.01, 0.02, 0.05, 0.1, 0.2};  ///< the anytime limits
   std::string command;                                               ///< the command line, written into the report
   bool quick = false;                                                ///< marks the report as a quick run
-  bool view = false;  ///< also write a 3-D view (view-MAP.html, docs/view.md) beside each map's paths
+  bool view = false;        ///< also write a 3-D view (view-MAP.html, docs/view.md) beside each map's paths
+  int evolve_missions = 1;  ///< missions suite: EP evolves on the map's own mission and K-1 random ones
   std::function<void(const Progress&)> progress;  ///< called under a lock, at most twice a second
 };
 
