@@ -99,8 +99,12 @@ BenchCommand add_bench(CLI::App& app) {
     BenchArgs& a = *args;
     sub->add_option("--runs", a.runs, "Runs per planner, map and budget (missions per map in `missions`)")
         ->capture_default_str();
-    sub->add_option("--anytime-runs", a.anytime_runs, "Runs per planner and limit of the anytime curves (0: = --runs)")
-        ->capture_default_str();
+    // The missions suite has no anytime curves and no 3-D views: it does not take their options.
+    const bool maps_suite = name != "missions";
+    if (maps_suite)
+      sub->add_option("--anytime-runs", a.anytime_runs,
+                      "Runs per planner and limit of the anytime curves (0: = --runs)")
+          ->capture_default_str();
     sub->add_option("--budget", a.budget, "EP's evolution time per map and budget mode (60s, 5m, ...)")
         ->capture_default_str();
     sub->add_option("--seed", a.seed, "Master seed; every run's seed derives from it")->capture_default_str();
@@ -113,7 +117,8 @@ BenchCommand add_bench(CLI::App& app) {
                     "The folder that holds paper/ (default: $EVOPROG_DATA or the repository's data/)");
     sub->add_flag("--quick", a.quick,
                   "Small sizes (4 runs, 3 anytime runs, 6 s of evolution): a few minutes on 2 cores");
-    sub->add_flag("--view", a.view, "Also write a 3-D view (view-MAP.html) of each map's paths beside its map");
+    if (maps_suite)
+      sub->add_flag("--view", a.view, "Also write a 3-D view (view-MAP.html) of each map's paths beside its map");
     sub->add_flag("-q,--quiet", a.quiet, "No progress line");
     if (name == "missions" || name == "all")
       sub->add_option("--evolve-missions", a.evolve_missions,

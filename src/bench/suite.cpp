@@ -550,6 +550,19 @@ class SuiteRun {
 
   std::map<std::string, Evolved>& evolved_cache() const { return cache_; }
 
+  /// EP's native runs stand in its equal-time row: its runs take T by
+  /// definition. (Copied first: appending to runs_ would move the records
+  /// that select() points at.)
+  void add_ep_equal_time(const std::string& label, double t_equal) {
+    std::vector<RunRecord> copies;
+    for (const auto* r : select(runs_, label, "EP", "native")) {
+      copies.push_back(*r);
+      copies.back().mode = "equal-time";
+      copies.back().limit_s = t_equal;
+    }
+    runs_.insert(runs_.end(), copies.begin(), copies.end());
+  }
+
   void run_maps(const std::vector<ScenarioDef>& defs) {
     maps_total_ = static_cast<double>(defs.size());
     const bool has_uniform = true;
@@ -616,13 +629,7 @@ class SuiteRun {
         report(d.label, "runs: equal time and anytime", a, b);
       });
       for (auto& j : jobs) runs_.push_back(j.rec);
-      // EP's native runs stand in its equal-time row: its runs take T by definition.
-      for (const auto* r : select(runs_, d.label, "EP", "native")) {
-        RunRecord c = *r;
-        c.mode = "equal-time";
-        c.limit_s = t_equal;
-        runs_.push_back(c);
-      }
+      add_ep_equal_time(d.label, t_equal);
       figures_for(*sc, d.label);
       ++maps_done_;
       fraction_ = 0;
@@ -782,12 +789,7 @@ class SuiteRun {
         report(d.label, "runs: equal time", a, b);
       });
       for (auto& j : jobs) runs_.push_back(j.rec);
-      for (const auto* r : select(runs_, d.label, "EP", "native")) {
-        RunRecord c = *r;
-        c.mode = "equal-time";
-        c.limit_s = t_equal;
-        runs_.push_back(c);
-      }
+      add_ep_equal_time(d.label, t_equal);
       std::vector<BoxSeries> box;
       for (const auto& name : planner_names_)
         box.push_back({name, summarise(select(runs_, d.label, name, "native")).fitness});

@@ -30,6 +30,9 @@ PY
 # The missions suite: --planner rows fly the missions too (native and at EP's time), and
 # --evolve-missions K evolves each map's planner on its own mission and K-1 random ones.
 check_fails "no evolve missions" "$ep bench missions --evolve-missions 0 --output $tmp/x" "--evolve-missions 0"
+check_fails "missions: no anytime curves" "$ep bench missions --anytime-runs 3 --output $tmp/x" "--anytime-runs"
+check_fails "missions: no 3-D views" "$ep bench missions --view --output $tmp/x" "--view"
+check_fails "evolve missions outside missions" "$ep bench terrain --evolve-missions 3 --output $tmp/x" "--evolve-missions"
 check "missions rows" "$ep bench missions --quick --runs 2 --budget 1s --planner jade --evolve-missions 3 --threads 2 --output $tmp/m -q"
 python3 - "$tmp/m/missions" <<'PY' || fail=1
 import csv, glob, json, os, sys
