@@ -550,6 +550,25 @@ class SuiteRun {
 
   std::map<std::string, Evolved>& evolved_cache() const { return cache_; }
 
+  /// The record of run `run` of row `r` on map `label` (scenario tag `tag`,
+  /// which the run's seed derives from), flying mission `m`.
+  RunRecord record(const std::string& label, const Row& r, const std::string& mode, double limit, int run,
+                   std::uint64_t tag, const Mission& m) const {
+    RunRecord rec;
+    rec.suite = suite_;
+    rec.scenario = label;
+    rec.planner = r.name;
+    rec.mode = mode;
+    rec.limit_s = limit;
+    rec.run = run;
+    rec.seed = run_seed(opt_, tag, run);
+    rec.start_x = m.start().x;
+    rec.start_y = m.start().y;
+    rec.goal_x = m.goal().x;
+    rec.goal_y = m.goal().y;
+    return rec;
+  }
+
   /// EP's native runs stand in its equal-time row: its runs take T by
   /// definition. (Copied first: appending to runs_ would move the records
   /// that select() points at.)
@@ -579,21 +598,8 @@ class SuiteRun {
       epr.uniform = std::make_shared<const GenomePlanner>("EP", uniform_spec(decode(ep_uniform.genome)));
       if (planner_names_.empty())
         for (const auto& r : rs) planner_names_.push_back(r.name);
-      const std::uint64_t tag = si;
       const auto base = [&](const Row& r, const std::string& mode, double limit, int run) {
-        RunRecord rec;
-        rec.suite = suite_;
-        rec.scenario = d.label;
-        rec.planner = r.name;
-        rec.mode = mode;
-        rec.limit_s = limit;
-        rec.run = run;
-        rec.seed = run_seed(opt_, tag, run);
-        rec.start_x = sc->start.x;
-        rec.start_y = sc->start.y;
-        rec.goal_x = sc->goal.x;
-        rec.goal_y = sc->goal.y;
-        return rec;
+        return record(d.label, r, mode, limit, run, si, cost->mission());
       };
       // Phase 1: native and uniform budgets.
       std::vector<Job> jobs;
@@ -741,28 +747,15 @@ class SuiteRun {
       for (const Row& r : rs) planner_names_.push_back(r.name);
       std::vector<Job> jobs;
       std::vector<std::shared_ptr<const CostModel>> mcosts;
-      const auto record = [&](const Row& r, const std::string& mode, double limit, int k) {
-        const Mission& m = mcosts[static_cast<std::size_t>(k)]->mission();
-        RunRecord rec;
-        rec.suite = suite_;
-        rec.scenario = d.label;
-        rec.planner = r.name;
-        rec.mode = mode;
-        rec.limit_s = limit;
-        rec.run = k;
-        rec.seed = run_seed(opt_, si, k);
-        rec.start_x = m.start().x;
-        rec.start_y = m.start().y;
-        rec.goal_x = m.goal().x;
-        rec.goal_y = m.goal().y;
-        return rec;
+      const auto base = [&](const Row& r, const std::string& mode, double limit, int k) {
+        return record(d.label, r, mode, limit, k, si, mcosts[static_cast<std::size_t>(k)]->mission());
       };
       for (int k = 0; k < opt_.runs; ++k) {
         const auto [start, goal] =
             random_start_goal(*sc, derive_seed(opt_.seed, {0x4D495353ULL, si, static_cast<std::uint64_t>(k)}));
         mcosts.push_back(make_cost_model(std::make_shared<const Mission>(sc, start, goal)));
         for (const Row& r : rs)
-          jobs.push_back(make_job(r.native.get(), mcosts.back(), PlanBudget{}, record(r, "native", 0, k)));
+          jobs.push_back(make_job(r.native.get(), mcosts.back(), PlanBudget{}, base(r, "native", 0, k)));
       }
       run_jobs(jobs, opt_.threads, [&](long a, long b) {
         fraction_ = 0.25 + 0.5 * static_cast<double>(a) / static_cast<double>(b);
@@ -783,7 +776,7 @@ class SuiteRun {
         if (r.name != "EP")
           for (int k = 0; k < opt_.runs; ++k)
             jobs.push_back(make_job(r.native.get(), mcosts[static_cast<std::size_t>(k)], timed(t_equal),
-                                    record(r, "equal-time", t_equal, k)));
+                                    base(r, "equal-time", t_equal, k)));
       run_jobs(jobs, opt_.threads, [&](long a, long b) {
         fraction_ = 0.75 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: equal time", a, b);
