@@ -5,7 +5,8 @@
 # `--deadline 19ms`. Writes OUT/MAP.json (planner files), OUT/MAP.latency.txt,
 # and prints one table row per map (docs/speed.md). About 16 minutes on 2 cores.
 #   scripts/onboard-goal.sh build/bin/evoprog OUT [MAP...]   (MAP: case1..case4 or a paper map name)
-# E_T=3.5ms (environment) evolves for another expected time than the issue's 4 ms.
+# E_T=3.5ms (environment) evolves for another expected time than the issue's 4 ms;
+# CALIBRATE=1 evolves with --calibrate (model time = this machine's wall time).
 set -euo pipefail
 ep=$1 out=$2
 shift 2
@@ -21,7 +22,9 @@ for m in "${maps[@]}"; do
     case*) scn=(--preset "$m") ;;
     *) scn=("$root/data/paper/$m.json") ;;
   esac
-  "$ep" evolve "${scn[@]}" --budget 60s --expected-time "${E_T:-4ms}" --threads 2 -q -o "$out/$m.json" > "$out/$m.evolve.txt"
+  calibrate=()
+  [ "${CALIBRATE:-0}" = 1 ] && calibrate=(--calibrate)
+  "$ep" evolve "${scn[@]}" --budget 60s --expected-time "${E_T:-4ms}" --threads 2 "${calibrate[@]}" -q -o "$out/$m.json" > "$out/$m.evolve.txt"
   "$ep" bench latency "${scn[@]}" --planner-file "$out/$m.json" --runs 100 > "$out/$m.latency.txt"
   "$ep" bench latency "${scn[@]}" --planner-file "$out/$m.json" --runs 100 --deadline 19ms > "$out/$m.deadline.txt"
   python3 - "$m" "$out/$m.latency.txt" "$out/$m.deadline.txt" <<'PY'

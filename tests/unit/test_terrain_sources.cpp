@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <string>
 #include <utility>
@@ -20,6 +22,7 @@
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
 #include "evoprog/scenario/perlin.hpp"
+#include "evoprog/scenario/terrain.hpp"
 
 namespace fs = std::filesystem;
 using namespace evoprog;
@@ -579,5 +582,42 @@ TEST(GeneratorPresets, UnknownPresetListsTheKnownOnes) {
                      "case2, case3, case4"),
               std::string::npos)
         << m;
+  }
+}
+
+// heights_at is the cost model's ground pass: on every code path (the AVX2
+// pairs, the AVX-512 gathers, the scalar loop) it must give height()'s bits,
+// also off the grid, on its edges, for NaN and infinities and for every
+// remainder of the vector length.
+TEST(TerrainHeights, VectorPassEqualsHeightBitForBit) {
+  std::vector<double> h(static_cast<std::size_t>(7 * 5));
+  for (std::size_t i = 0; i < h.size(); ++i)
+    h[i] = std::sin(0.7 * static_cast<double>(i)) * 10.0 + 0.1 * static_cast<double>(i);
+  const Terrain t(-2.0, 3.0, 0.5, 7, 5, h);
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> xs{-2.0, -1.75, 1.0, 1.0 - 1e-12, -5.0, 9.0, nan, inf, -inf, -0.0, 0.3, -1.2, 0.999, 1.0001};
+  std::vector<double> ys{3.0, 3.25, 5.0, 5.0, 1.0, 7.5, 4.0, 4.0, 4.0, nan, inf, -inf, 4.6, 3.9};
+  std::uint64_t s = 12345;
+  for (int k = 0; k < 200; ++k) {  // grid points, cell diagonals and random points across and around the grid
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double r1 = static_cast<double>(s >> 11) / 9007199254740992.0;
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double r2 = static_cast<double>(s >> 11) / 9007199254740992.0;
+    const double x = k % 3 == 0 ? -2.0 + 0.5 * (k % 7) : -3.0 + 6.0 * r1;
+    xs.push_back(x);
+    ys.push_back(k % 3 == 0 ? 3.0 + 0.5 * (k % 5) : (k % 3 == 1 ? 3.0 + (x + 2.0) : 2.0 + 4.0 * r2));
+  }
+  for (std::size_t n = 0; n <= xs.size(); n += n < 16 ? 1 : 37) {
+    std::vector<double> out(n + 1, -7.0);
+    t.heights_at(xs.data(), ys.data(), static_cast<int>(n), out.data());
+    for (std::size_t k = 0; k < n; ++k) {
+      const double want = t.height(xs[k], ys[k]);
+      if (std::isnan(want))
+        EXPECT_TRUE(std::isnan(out[k])) << "n " << n << " k " << k;
+      else
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(out[k]), std::bit_cast<std::uint64_t>(want))
+            << "n " << n << " k " << k << " at (" << xs[k] << ", " << ys[k] << ")";
+    }
+    EXPECT_EQ(out[n], -7.0) << "wrote past n = " << n;
   }
 }
