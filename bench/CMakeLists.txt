@@ -13,3 +13,7 @@ target_compile_definitions(evoprog_model_rows PRIVATE EVOPROG_SOURCE_DIR="${PROJ
 # The operators' work per individual, slot by slot (docs/speed.md).
 add_executable(evoprog_operator_rates ${CMAKE_CURRENT_SOURCE_DIR}/tools/operator_rates.cpp)
 target_link_libraries(evoprog_operator_rates PRIVATE evoprog fmt::fmt)
+# One evaluation's wall time against its model time, map by map (docs/speed.md).
+add_executable(evoprog_eval_rates ${CMAKE_CURRENT_SOURCE_DIR}/tools/eval_rates.cpp)
+target_link_libraries(evoprog_eval_rates PRIVATE evoprog fmt::fmt evoprog_warnings)
+target_compile_definitions(evoprog_eval_rates PRIVATE EVOPROG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
