@@ -118,9 +118,7 @@ ProgrammerOptions build_options(const EvolveArgs& a) {
   o.seed = a.seed;
   o.onboard = resolve_onboard(a.onboard).genome;
   o.fixed = parse_fixed_fields(a.fix);
-  // --calibrate: this machine's rates of model time, measured once (planner/calibration.hpp).
-  if (a.calibrate) o.model_rates = calibrate().rates;
-  return o;
+  return o;  // --calibrate's rates are measured in cmd_evolve, on the missions
 }
 
 std::string seconds_text(double s) {
@@ -296,8 +294,8 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
       ->capture_default_str();
   sub.add_flag("--resume", a.resume, "Continue from --checkpoint FILE");
   sub.add_flag("--calibrate", a.calibrate,
-               "Measure once what an evaluation and operator work cost on this machine and use it as the model "
-               "time (written into planner.json; one process only)");
+               "Measure once, on the missions to evolve, what an evaluation and operator work cost on this machine "
+               "and use it as the model time (written into planner.json; one process only)");
   sub.add_flag("-q,--quiet", a.quiet, "Print only the result");
 }
 
@@ -317,10 +315,17 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   if (a.resume && a.checkpoint.empty()) throw ConfigError("--resume: give the --checkpoint FILE to resume from");
   if (a.calibrate && ctx.size > 1)
     throw ConfigError("--calibrate: one process only (each MPI process would measure its own machine)");
-  const ProgrammerOptions opt = build_options(a);
+  ProgrammerOptions opt = build_options(a);
   const std::string onboard_name = resolve_onboard(a.onboard).name;
   EvolveRequest req;
   req.missions = build_missions(a.scenarios, a.presets, a.preset_seeds, a.missions, a.seed);
+  // --calibrate: this machine's rates of model time, measured once, on the
+  // missions to be evolved (planner/calibration.hpp).
+  Calibration calibration;
+  if (a.calibrate) {
+    calibration = calibrate(req.missions.costs);
+    opt.model_rates = calibration.rates;
+  }
   req.options = opt;
   req.threads = a.threads;
   req.cluster = ctx;
@@ -339,6 +344,10 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
                onboard_name.empty() ? "genome" : onboard_name, genome_to_hex(opt.onboard), opt.cluster, opt.repeats,
                time_mode_name(opt.time), ctx.size);
     if (!opt.fixed.empty()) fmt::print("fixed        {}\n", fixed_fields_text(opt.fixed));
+    if (a.calibrate)
+      fmt::print("calibrated   evaluations x{:.2f}, operators x{:.2f} of the reference (timed on {})\n",
+                 opt.model_rates.evaluation_scale, opt.model_rates.operator_scale,
+                 fmt::join(calibration.scenarios, ", "));
     std::fflush(stdout);
   }
 

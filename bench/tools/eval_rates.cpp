@@ -7,15 +7,20 @@
 // spread, this CPU prices the model's terms in other proportions than the
 // reference, which the two scales of --calibrate cannot follow.
 //   build/bin/evoprog_eval_rates [ROUNDS=3]
+// With `calibrate [N=15]`: N calls of calibrate() on density-more and on
+// case1, one CSV row each, to see how much its scales move on this machine.
+//   build/bin/evoprog_eval_rates calibrate [N=15]
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/operators/init.hpp"
+#include "evoprog/planner/calibration.hpp"
 #include "evoprog/planner/named_planner.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
@@ -23,6 +28,20 @@
 
 int main(int argc, char** argv) {
   using namespace evoprog;
+  if (argc > 1 && std::string(argv[1]) == "calibrate") {
+    const int n = argc > 2 ? std::max(1, std::atoi(argv[2])) : 15;
+    fmt::print("map,call,evaluation_scale,operator_scale\n");
+    for (Scenario s : {load_scenario(fmt::format("{}/data/paper/density-more.json", EVOPROG_SOURCE_DIR)),
+                       generate_preset("case1", 1)}) {
+      const auto cost = make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(s)));
+      for (int i = 0; i < n; ++i) {
+        const Calibration c = calibrate({cost});
+        fmt::print("{},{},{:.3f},{:.3f}\n", s.name, i, c.rates.evaluation_scale, c.rates.operator_scale);
+        std::fflush(stdout);
+      }
+    }
+    return 0;
+  }
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   std::vector<Scenario> maps{default_scenario()};
   Scenario free = default_scenario();

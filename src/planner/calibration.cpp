@@ -24,56 +24,80 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-Calibration calibrate() {
+Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missions) {
   Calibration c;
-  const auto cost =
-      make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario())));
-  const PlannerSpec ga = onboard_ga_spec();
-  const Mission& ms = cost->mission();
-  const Problem pb(cost, control_point_count(ga, ms.length() / ms.unit()), ga.smoother);
-  c.waypoints = pb.layout().m;
-
-  // One evaluation: decode, smooth and score 64 varied heuristic paths, in 7 blocks.
-  Rng rng(derive_seed(1, {0x43414C49ULL}));
-  std::vector<std::vector<double>> genes(64);
-  for (auto& g : genes) heuristic_individual(pb, rng, g);
-  Problem::Workspace ws;
-  Evaluation e;
-  constexpr int kBlock = 2048;
-  std::vector<double> blocks;
-  for (int b = 0; b < 7; ++b) {
-    const auto t0 = Clock::now();
-    for (int i = 0; i < kBlock; ++i) pb.evaluate(genes[static_cast<std::size_t>(i) % genes.size()], ws, e);
-    blocks.push_back(since(t0) / kBlock);
+  std::vector<std::shared_ptr<const CostModel>> timed;
+  if (missions.empty()) {
+    timed.push_back(
+        make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario()))));
+  } else {
+    // Up to four missions, evenly spaced over the list (a general planner's
+    // evolution has many; their proportions of threats and path vary).
+    const std::size_t k = std::min<std::size_t>(4, missions.size());
+    for (std::size_t i = 0; i < k; ++i) timed.push_back(missions[i * missions.size() / k]);
   }
-  c.evaluation_s = median(blocks);
-  // The reference time of these evaluations, their path-dependent work included.
-  c.reference_evaluation_s = pb.reference_evaluation_s() + pb.reference_work_s(ws.work) / (7.0 * kBlock);
-  c.rates.evaluation_scale = c.evaluation_s / c.reference_evaluation_s;
-
-  // Operator work: two planners' wall time beyond their evaluations, over its reference time.
+  const PlannerSpec ga = onboard_ga_spec();
+  std::vector<Problem> problems;
+  std::vector<std::vector<std::vector<double>>> genes;  // 64 varied heuristic paths per mission
+  for (const auto& cost : timed) {
+    const Mission& ms = cost->mission();
+    problems.emplace_back(cost, control_point_count(ga, ms.length() / ms.unit()), ga.smoother);
+    if (c.scenarios.empty() || c.scenarios.back() != ms.scenario().name) c.scenarios.push_back(ms.scenario().name);
+    Rng rng(derive_seed(1, {0x43414C49ULL}));
+    genes.emplace_back(64);
+    for (auto& g : genes.back()) heuristic_individual(problems.back(), rng, g);
+  }
+  c.waypoints = problems.front().layout().m;
   PlannerSpec big = ga;
   big.individuals = 5;  // 200 individuals
   const EndingOverride ending{EndKind::Generations, 30, 0};
-  double scale = 0;
-  for (const PlannerSpec& spec : {ga, big}) {
-    std::vector<double> extra;
-    for (int r = 0; r < 3; ++r) {
+
+  // Rounds of paired measures: a block of evaluations on each mission, then
+  // one run of each planner on the first. This VM's speed moves within a
+  // fraction of a second (docs/speed.md "On a CPU without AVX-512"), so each
+  // round's operator remainder is taken at that round's evaluation scale, and
+  // the scales are medians over the rounds.
+  constexpr int kRounds = 9;
+  const int block = std::max(128, 512 / static_cast<int>(timed.size()));
+  std::vector<double> eval_scales, extra_ga, extra_big;
+  std::vector<double> reference(timed.size(), 0.0);
+  for (int r = 0; r < kRounds; ++r) {
+    double wall = 0, ref = 0, first_scale = 0;
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      Problem::Workspace ws;
+      Evaluation e;
       const auto t0 = Clock::now();
-      Planner p(spec, cost, derive_seed(2, {static_cast<std::uint64_t>(r)}), ClockKind::Wall, ending);
-      p.run();
-      const double wall = since(t0);
-      c.planner_s += wall;
-      c.planner_evaluations += p.evaluations();
-      const double reference = p.model_work().reference_s();
-      c.planner_operator_s += reference;
-      extra.push_back((wall - p.evaluation_model_s() * c.rates.evaluation_scale) / std::max(reference, 1e-12));
+      for (int k = 0; k < block; ++k)
+        problems[i].evaluate(genes[i][static_cast<std::size_t>(k) % genes[i].size()], ws, e);
+      const double per = since(t0) / block;
+      // The reference time of these evaluations, their path-dependent work included.
+      const double rf = problems[i].reference_evaluation_s() + problems[i].reference_work_s(ws.work) / block;
+      reference[i] = rf;
+      if (i == 0) first_scale = per / rf;
+      wall += per, ref += rf;
     }
-    scale = std::max(scale, median(extra));  // the dearer of the two planners
+    eval_scales.push_back(wall / ref);
+    // Operator work: the planners' wall time beyond their evaluations, over its reference time.
+    for (const PlannerSpec* spec : {&ga, static_cast<const PlannerSpec*>(&big)}) {
+      const auto t0 = Clock::now();
+      Planner p(*spec, timed.front(), derive_seed(2, {static_cast<std::uint64_t>(r)}), ClockKind::Wall, ending);
+      p.run();
+      const double w = since(t0);
+      c.planner_s += w;
+      c.planner_evaluations += p.evaluations();
+      const double operators = p.model_work().reference_s();
+      c.planner_operator_s += operators;
+      (spec == &ga ? extra_ga : extra_big)
+          .push_back((w - p.evaluation_model_s() * first_scale) / std::max(operators, 1e-12));
+    }
   }
-  // The operators cost at least a tenth of the reference (timer noise can
-  // make the remainder negative on a fast machine).
-  c.rates.operator_scale = std::max(scale, 0.1);
+  c.rates.evaluation_scale = median(eval_scales);
+  c.reference_evaluation_s = 0;
+  for (double rf : reference) c.reference_evaluation_s += rf / static_cast<double>(reference.size());
+  c.evaluation_s = c.rates.evaluation_scale * c.reference_evaluation_s;
+  // The dearer of the two planners; the operators cost at least a tenth of
+  // the reference (timer noise can make the remainder negative on a fast machine).
+  c.rates.operator_scale = std::max(std::max(median(extra_ga), median(extra_big)), 0.1);
   return c;
 }
 

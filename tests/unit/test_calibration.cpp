@@ -31,6 +31,25 @@ PlannerFile calibrated_file() {
   return p;
 }
 
+TEST(Calibration, TimesTheMissionsItIsGiven) {
+  // Without missions the default scenario; with them, up to four of them
+  // (their reference times, which depend on the paths and not on the clock,
+  // tell which were timed: case1 has twice the default scenario's threats).
+  const Calibration d = calibrate();
+  ASSERT_EQ(d.scenarios.size(), 1u);
+  EXPECT_EQ(d.scenarios[0], default_scenario().name);
+  const auto case1 =
+      make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(generate_preset("case1", 1))));
+  const Calibration c = calibrate({case1});
+  EXPECT_EQ(c.scenarios, std::vector<std::string>{"case1-1"});
+  EXPECT_GT(c.reference_evaluation_s, d.reference_evaluation_s);
+  EXPECT_GT(c.rates.evaluation_scale, 0);
+  EXPECT_GE(c.rates.operator_scale, 0.1);
+  const Calibration many = calibrate(std::vector<std::shared_ptr<const CostModel>>(9, case1));
+  EXPECT_EQ(many.scenarios, std::vector<std::string>{"case1-1"});  // one scenario, timed 4 times
+  EXPECT_NEAR(many.reference_evaluation_s, c.reference_evaluation_s, 0.05 * c.reference_evaluation_s);
+}
+
 TEST(Calibration, MeasuresPositiveRates) {
   const Calibration c = calibrate();
   EXPECT_GT(c.waypoints, 0);
