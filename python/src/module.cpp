@@ -24,6 +24,7 @@
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/evaluation/paper_cost.hpp"
+#include "evoprog/planner/calibration.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/planner/path_planner.hpp"
 #include "evoprog/programmer/programmer.hpp"
@@ -458,7 +459,8 @@ std::pair<std::uint64_t, std::string> onboard_arg(const py::handle& h) {
 Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<int> generations_arg, std::uint64_t seed,
                   int threads, int cluster, int repeats, double expected_time_s, const py::handle& onboard,
                   const std::string& time, int missions, int final_repeats, int final_candidates, int final_race,
-                  int final_race_repeats, int resample_top, double w1, double w2, const py::object& progress) {
+                  int final_race_repeats, int resample_top, double w1, double w2, bool calibrate_rates,
+                  const py::object& progress) {
   const auto bad = [](const std::string& field, const std::string& value, const std::string& why) {
     return ConfigError(field + ": " + value + " " + why);
   };
@@ -526,6 +528,12 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
     }
   }
 
+  // calibrate=True: this machine's rates of model time, measured once on the
+  // missions (as `evoprog evolve --calibrate`; planner/calibration.hpp).
+  if (calibrate_rates) {
+    py::gil_scoped_release release;
+    opt.model_rates = calibrate(costs).rates;
+  }
   auto evaluator = make_thread_evaluator(costs, opt, threads);
   Programmer prog(opt, *evaluator);
   // progress(record) after each generation; returning False stops the evolution there.
@@ -822,10 +830,11 @@ PYBIND11_MODULE(evoprog, m) {
         py::arg("repeats") = 2, py::arg("expected_time_s") = 0.01, py::arg("onboard") = "ga", py::arg("time") = "model",
         py::arg("missions") = 1, py::arg("final_repeats") = 30, py::arg("final_candidates") = 16,
         py::arg("final_race") = 4, py::arg("final_race_repeats") = 100, py::arg("resample_top") = 4,
-        py::arg("w1") = 0.9, py::arg("w2") = 0.1, py::arg("progress") = py::none(),
+        py::arg("w1") = 0.9, py::arg("w2") = 0.1, py::arg("calibrate") = false, py::arg("progress") = py::none(),
         "The Evolutionary Programmer (paper section IV; as `evoprog evolve`): evolves the planner genome that suits "
         "the scenarios best. scenarios: None, a path or Scenario, or a list of them; generations: 30 by default, "
-        "until budget_s when only budget_s is given; progress(record) is called "
+        "until budget_s when only budget_s is given; calibrate: measure this machine's rates of model time once, "
+        "on the missions (as `evoprog evolve --calibrate`); progress(record) is called "
         "after every generation with a dict (generation, best_f_ep, ...); returning False stops the evolution. "
         "Returns an Evolved.");
 

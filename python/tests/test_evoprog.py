@@ -280,6 +280,22 @@ def test_evolve_small_with_progress(tmp_path):
     assert e2.genome == e.genome
 
 
+def test_evolve_calibrate_records_this_machines_rates(tmp_path):
+    # As `evoprog evolve --calibrate`: the rates measured on the missions go into planner.json;
+    # without it they are the reference's, 1 and 1.
+    def rates(calibrate):
+        e = evoprog.evolve(bowl_scenario(), generations=1, cluster=3, repeats=1, final_repeats=1,
+                           final_candidates=1, final_race=0, resample_top=0, threads=1, calibrate=calibrate)
+        f = tmp_path / f"planner-{calibrate}.json"
+        e.save(f)
+        return json.loads(f.read_text())["options"]["model_rates"]
+
+    assert rates(False) == {"evaluation_scale": 1.0, "operator_scale": 1.0}
+    measured = rates(True)
+    assert measured["evaluation_scale"] > 0 and measured["operator_scale"] >= 0.1
+    assert measured != {"evaluation_scale": 1.0, "operator_scale": 1.0}
+
+
 def test_evolve_stops_when_progress_says_so():
     e = evoprog.evolve(generations=50, cluster=3, repeats=1, final_repeats=1, final_candidates=1, resample_top=0,
                        threads=1, progress=lambda r: r["generation"] < 1)
