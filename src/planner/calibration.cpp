@@ -48,8 +48,11 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
     for (auto& g : genes.back()) heuristic_individual(problems.back(), rng, g);
   }
   c.waypoints = problems.front().layout().m;
-  PlannerSpec big = ga;
-  big.individuals = 5;  // 200 individuals
+  const PlannerSpec big = [&ga] {
+    PlannerSpec b = ga;
+    b.individuals = 5;  // 200 individuals
+    return b;
+  }();
   const EndingOverride ending{EndKind::Generations, 30, 0};
 
   // Rounds of paired measures: a block of evaluations on each mission, then
@@ -78,7 +81,7 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
     }
     eval_scales.push_back(wall / ref);
     // Operator work: the planners' wall time beyond their evaluations, over its reference time.
-    for (const PlannerSpec* spec : {&ga, static_cast<const PlannerSpec*>(&big)}) {
+    for (const PlannerSpec* spec : {&ga, &big}) {
       const auto t0 = Clock::now();
       Planner p(*spec, timed.front(), derive_seed(2, {static_cast<std::uint64_t>(r)}), ClockKind::Wall, ending);
       p.run();
