@@ -99,7 +99,7 @@ BenchCommand add_bench(CLI::App& app) {
     BenchArgs& a = *args;
     sub->add_option("--runs", a.runs, "Runs per planner, map and budget (missions per map in `missions`)")
         ->capture_default_str();
-    // The missions suite has no anytime curves and no 3-D views: it does not take their options.
+    // The missions suite has no anytime curves: it does not take their option.
     const bool maps_suite = name != "missions";
     if (maps_suite)
       sub->add_option("--anytime-runs", a.anytime_runs,
@@ -117,8 +117,9 @@ BenchCommand add_bench(CLI::App& app) {
                     "The folder that holds paper/ (default: $EVOPROG_DATA or the repository's data/)");
     sub->add_flag("--quick", a.quick,
                   "Small sizes (4 runs, 3 anytime runs, 6 s of evolution): a few minutes on 2 cores");
-    if (maps_suite)
-      sub->add_flag("--view", a.view, "Also write a 3-D view (view-MAP.html) of each map's paths beside its map");
+    sub->add_flag("--view", a.view,
+                  maps_suite ? "Also write a 3-D view (view-MAP.html) of each map's paths beside its map"
+                             : "Also write a 3-D view (view-MAP.html) of each map's paths on its first mission");
     sub->add_flag("-q,--quiet", a.quiet, "No progress line");
     if (name == "missions" || name == "all")
       sub->add_option("--evolve-missions", a.evolve_missions,

@@ -154,6 +154,8 @@ PlannerSpec uniform_spec(PlannerSpec s) {
 }
 FixedFields uniform_fields() { return parse_fixed_fields({"#P=0", "#I=3", "End=0", "End_param=4"}); }
 constexpr long kUniformEvaluations = 40 * 101;
+/// Missions per map drawn by the missions suite (the paper's figure shows four).
+constexpr int kMissionsShown = 4;
 
 Row registry_row(const NamedPlanner& np) {
   Row r;
@@ -790,9 +792,55 @@ class SuiteRun {
                       {fmt::format("{}: fitness F over {} random missions", d.label, opt_.runs), "native budgets", "F"},
                       (fs::path(folder_) / ("box-" + slug(d.label) + ".svg")).string());
       add_file("box-" + slug(d.label) + ".svg");
+      mission_figures(*sc, d.label, rs, mcosts);
       ++maps_done_;
     }
     write_missions_report();
+  }
+
+  /// The paper's figure of this experiment ("Starting&ending points"): the
+  /// original's and the evolved planner's paths on the first missions of the
+  /// map, one map each, mission k in the same colour on both; with --view the
+  /// 3-D view of both on the first mission. Each run is planned again with its
+  /// seed (the same path: the limits are generations, evaluations or model time).
+  void mission_figures(const Scenario& sc, const std::string& label, const std::vector<Row>& rs,
+                       const std::vector<std::shared_ptr<const CostModel>>& mcosts) {
+    const int shown = std::min(kMissionsShown, static_cast<int>(mcosts.size()));
+    const std::string s = slug(label);
+    std::vector<ViewPath> viewed;
+    for (const Row& r : rs) {
+      if (r.name != "ga" && r.name != "EP") continue;
+      const std::string who = r.name == "EP" ? "evolved" : "original";
+      std::vector<MapPath> paths;
+      for (const RunRecord* rec : select(runs_, label, r.name, "native")) {
+        if (rec->run >= shown) continue;
+        const auto& cost = mcosts[static_cast<std::size_t>(rec->run)];
+        const Mission& ms = cost->mission();
+        const Path3 w = r.native->plan(cost, plan_run_seed(rec->seed), {}).waypoints;
+        paths.push_back({fmt::format("mission {}: ({:.0f}, {:.0f}) to ({:.0f}, {:.0f}), {}", rec->run + 1, ms.start().x,
+                                     ms.start().y, ms.goal().x, ms.goal().y, rec->eval.success ? "success" : "failure"),
+                         w});
+        if (rec->run == 0) viewed.push_back({r.name == "EP" ? "EP (evolved)" : "original (ga)", w, rec->eval});
+      }
+      MapOptions mo;
+      mo.title =
+          fmt::format("{}: the {} planner on {} of the {} random missions", label, who, paths.size(), mcosts.size());
+      mo.path_ends = true;
+      const std::string file = "paths-" + s + "-" + who + ".svg";
+      render_map(sc, paths, mo, (fs::path(folder_) / file).string());
+      add_file(file);
+    }
+    if (opt_.view && !viewed.empty()) {
+      // The view draws the scenario's start and goal: those of mission 1.
+      Scenario one = sc;
+      const Mission& ms = mcosts.front()->mission();
+      one.start = {ms.start().x, ms.start().y}, one.goal = {ms.goal().x, ms.goal().y};
+      one.start_z = std::nullopt, one.goal_z = std::nullopt;
+      ViewOptions vo;
+      vo.title = fmt::format("{} (missions suite): mission 1", label);
+      write_view(one, viewed, vo, (fs::path(folder_) / ("view-" + s + ".html")).string());
+      add_file("view-" + s + ".html");
+    }
   }
 
   std::string header(const std::string& title) const {
@@ -951,7 +999,12 @@ class SuiteRun {
       md += fmt::format("### equal time: every other row given EP's median wall time, {:.1f} ms\n\n",
                         1e3 * equal_time_[d.label]) +
             stats_table(runs_, d.label, planner_names_, "equal-time") + "\n";
-      md += fmt::format("Figure: [F over the missions](box-{}.svg)\n\n", slug(d.label));
+      md += fmt::format(
+          "Figures: [F over the missions](box-{0}.svg), [the original's paths on missions "
+          "1-{1}](paths-{0}-original.svg), "
+          "[the evolved planner's paths on missions 1-{1}](paths-{0}-evolved.svg){2}\n\n",
+          slug(d.label), std::min(kMissionsShown, opt_.runs),
+          opt_.view ? fmt::format(", [3-D view of mission 1](view-{}.html)", slug(d.label)) : "");
     }
     write_text("report.md", md);
   }

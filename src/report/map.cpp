@@ -738,6 +738,7 @@ struct Layout {
   int width = 0, height = 0;
   Style st;
   std::string title;
+  bool path_ends = false;  ///< MapOptions::path_ends, with at least one path
   double title_y = 0;
   View map;
   Ticks map_tx, map_ty;
@@ -801,8 +802,9 @@ Layout make_layout(cairo_t* cr, const Scenario& s, const std::vector<MapPath>& p
   for (std::size_t i = 0; i < paths.size(); ++i)
     lg.items.push_back(
         {Swatch::Path, path_style(i), paths[i].label.empty() ? fmt::format("path {}", i + 1) : paths[i].label});
-  lg.items.push_back({Swatch::Start, {}, "start (S)"});
-  lg.items.push_back({Swatch::Goal, {}, "goal (T)"});
+  L.path_ends = opt.path_ends && !paths.empty();
+  lg.items.push_back({Swatch::Start, {}, L.path_ends ? "start of path k (Sk)" : "start (S)"});
+  lg.items.push_back({Swatch::Goal, {}, L.path_ends ? "goal of path k (Tk)" : "goal (T)"});
   if (!s.radars.empty()) lg.items.push_back({Swatch::Radar, {}, "radar"});
   if (!s.missiles.empty()) lg.items.push_back({Swatch::Missile, {}, "missile"});
   if (!s.no_fly_zones.empty()) lg.items.push_back({Swatch::NoFly, {}, "no-fly zone"});
@@ -1035,11 +1037,23 @@ void draw_map(cairo_t* cr, const Layout& L, const Scenario& s, const std::vector
   cairo_restore(cr);
 
   // Start and goal stay visible even at the border of the map.
-  const double sx = v.X(s.start.x), sy = v.Y(s.start.y), gx = v.X(s.goal.x), gy = v.Y(s.goal.y);
-  draw_start_marker(cr, sx, sy, 8 * u, u);
-  draw_goal_marker(cr, gx, gy, 9 * u, u);
-  place_marker_label(cr, "S", sx, sy, v, paths, st);
-  place_marker_label(cr, "T", gx, gy, v, paths, st);
+  if (L.path_ends) {
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const Path3& p = paths[i].waypoints;
+      if (p.size() == 0) continue;
+      const double sx = v.X(p.x.front()), sy = v.Y(p.y.front()), gx = v.X(p.x.back()), gy = v.Y(p.y.back());
+      draw_start_marker(cr, sx, sy, 7 * u, u);
+      draw_goal_marker(cr, gx, gy, 8 * u, u);
+      place_marker_label(cr, fmt::format("S{}", i + 1), sx, sy, v, paths, st);
+      place_marker_label(cr, fmt::format("T{}", i + 1), gx, gy, v, paths, st);
+    }
+  } else {
+    const double sx = v.X(s.start.x), sy = v.Y(s.start.y), gx = v.X(s.goal.x), gy = v.Y(s.goal.y);
+    draw_start_marker(cr, sx, sy, 8 * u, u);
+    draw_goal_marker(cr, gx, gy, 9 * u, u);
+    place_marker_label(cr, "S", sx, sy, v, paths, st);
+    place_marker_label(cr, "T", gx, gy, v, paths, st);
+  }
 
   draw_axes(cr, v, L.map_tx, L.map_ty, st, false, "x", "y", L.ytitle_x);
   draw_legend(cr, L.legend, L.column_x, L.legend_y, L.column_w, st);

@@ -31,7 +31,6 @@ PY
 # --evolve-missions K evolves each map's planner on its own mission and K-1 random ones.
 check_fails "no evolve missions" "$ep bench missions --evolve-missions 0 --output $tmp/x" "--evolve-missions 0"
 check_fails "missions: no anytime curves" "$ep bench missions --anytime-runs 3 --output $tmp/x" "--anytime-runs"
-check_fails "missions: no 3-D views" "$ep bench missions --view --output $tmp/x" "--view"
 check_fails "evolve missions outside missions" "$ep bench terrain --evolve-missions 3 --output $tmp/x" "--evolve-missions"
 check "missions rows" "$ep bench missions --quick --runs 2 --budget 1s --planner jade --evolve-missions 3 --threads 2 --output $tmp/m -q"
 python3 - "$tmp/m/missions" <<'PY' || fail=1
@@ -49,7 +48,7 @@ PY
 # Every suite, tiny: one run per budget, one anytime run per limit, 1 s of evolution, GA and EP only.
 check "bench all" "$ep bench all --quick --runs 1 --anytime-runs 1 --budget 1s --planner ga --threads 2 --view --output $tmp/b -q"
 python3 - "$tmp/b" <<'PY' || fail=1
-import csv, os, sys, xml.dom.minidom
+import csv, os, re, sys, xml.dom.minidom
 root = sys.argv[1]
 ok = True
 def fail(msg):
@@ -93,7 +92,20 @@ for suite, maps in expected.items():
     paper = {"density": "1.38", "terrain": "1.02", "missions": "7.49", "comparison": "96.5"}[suite]
     if paper not in report: fail(f"{suite}: the paper's figure {paper} is not in the report")
     views = [f for f in os.listdir(d) if f.startswith("view-") and f.endswith(".html")]
-    if suite != "missions" and len(views) != maps: fail(f"{suite}: {len(views)} 3-D views, not {maps}")
+    if len(views) != maps: fail(f"{suite}: {len(views)} 3-D views, not {maps}")
+    if suite == "missions":
+        # The paper's figure: the original's and the evolved planner's paths on the first missions of each map;
+        # the 3-D view shows mission 1 (run 0), its start in the view's frame (centred on the paper maps' bounds).
+        for label in {r["scenario"] for r in rows}:
+            m = label.replace(" ", "-")
+            for who in ("original", "evolved"):
+                if not os.path.exists(os.path.join(d, f"paths-{m}-{who}.svg")): fail(f"missions {m}: no map of the {who} planner")
+            r0 = next(r for r in rows if r["scenario"] == label and r["run"] == "0")
+            want = (float(r0["start_x"]) - 74.5, float(r0["start_y"]) - 49.5)
+            got = re.search(r'"start":\[(-?[0-9.e+-]+),(-?[0-9.e+-]+),', open(os.path.join(d, f"view-{m}.html")).read())
+            if not got or max(abs(float(got.group(k + 1)) - want[k]) for k in (0, 1)) > 2e-3:
+                fail(f"missions {m}: the view's start {got and got.groups()} is not mission 1's {want}")
+            if f"paths-{m}-evolved.svg" not in report: fail(f"missions {m}: the report does not link the paths")
     for f in views:
         if "http://" in open(os.path.join(d, f)).read() or "https://" in open(os.path.join(d, f)).read(): fail(f"{f}: an external URL")
     svgs = [f for f in os.listdir(d) if f.endswith(".svg")]

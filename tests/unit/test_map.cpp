@@ -139,6 +139,34 @@ TEST(MapRender, WritesSvgAndPng) {
   EXPECT_GT(h, 800u * 100 / 150);  // top view at the map's aspect ratio plus the profile below
 }
 
+// Paths of different missions (MapOptions::path_ends, the missions suite):
+// each path's own start is marked, the scenario's is not. Counted on the SVG
+// as the start markers' fill (kStart, 0x1fa31f), the legend's swatch included.
+TEST(MapRender, PathEndsMarkEachPathsOwnStart) {
+  TempDir dir;
+  Scenario s = small_scenario();
+  std::vector<MapPath> paths;
+  for (int k = 0; k < 3; ++k) {
+    Scenario one = s;
+    one.start = {s.start.x + 10 * k, s.start.y + 5};
+    one.goal = {s.goal.x - 8 * k, s.goal.y - 5};
+    paths.push_back(straight_path(one, "mission " + std::to_string(k + 1), 5));
+  }
+  const auto starts = [&](bool own) {
+    MapOptions opt;
+    opt.path_ends = own;
+    const std::string f = dir.file(own ? "own.svg" : "scenario.svg");
+    render_map(s, paths, opt, f);
+    const std::string svg = read_all(f), fill = "fill:rgb(12.156863%,63.921569%,12.156863%)";
+    int n = 0;
+    for (auto at = svg.find(fill); at != std::string::npos; at = svg.find(fill, at + 1)) ++n;
+    return n;
+  };
+  const int scenario_only = starts(false), own = starts(true);
+  EXPECT_GE(scenario_only, 1);
+  EXPECT_EQ(own - scenario_only, 2);  // three markers instead of one
+}
+
 TEST(MapRender, UppercaseExtensionAccepted) {
   TempDir dir;
   render_map(small_scenario(), {}, {}, dir.file("m.PNG"));

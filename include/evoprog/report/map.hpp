@@ -22,6 +22,10 @@ struct MapOptions {
   int width = 1000;     ///< pixels (PNG) or points (SVG)
   bool profile = true;  ///< draw the altitude profile panel below the top view
   std::string title;    ///< "" = the scenario's name
+  /// Paths of different missions on one map: each path's own start and goal
+  /// (its first and last waypoint) are marked S1, T1, S2, T2, ... in path
+  /// order, and the scenario's start and goal are not drawn.
+  bool path_ends = false;
 };
 
 /// Renders to `path`; the format follows the extension (.svg or .png), written
