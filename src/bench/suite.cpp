@@ -785,13 +785,29 @@ class SuiteRun {
       });
       for (auto& j : jobs) runs_.push_back(j.rec);
       add_ep_equal_time(d.label, t_equal);
-      std::vector<BoxSeries> box;
-      for (const auto& name : planner_names_)
-        box.push_back({name, summarise(select(runs_, d.label, name, "native")).fitness});
-      render_box_plot(box,
-                      {fmt::format("{}: fitness F over {} random missions", d.label, opt_.runs), "native budgets", "F"},
-                      (fs::path(folder_) / ("box-" + slug(d.label) + ".svg")).string());
-      add_file("box-" + slug(d.label) + ".svg");
+      const std::string s = slug(d.label);
+      for (const std::string mode : {"native", "equal-time"}) {
+        std::vector<BoxSeries> box;
+        std::vector<IntervalPoint> srs;
+        for (const auto& name : planner_names_) {
+          const auto sel = select(runs_, d.label, name, mode);
+          if (sel.empty()) continue;
+          const Summary sm = summarise(sel);
+          box.push_back({name, sm.fitness});
+          srs.push_back({name, sm.sr.p, sm.sr.lo, sm.sr.hi});
+        }
+        const std::string sub = mode == "native" ? std::string("native budgets")
+                                                 : fmt::format("equal time: EP's median, {:.1f} ms", 1e3 * t_equal);
+        render_box_plot(box, {fmt::format("{}: fitness F over {} random missions", d.label, opt_.runs), sub, "F"},
+                        (fs::path(folder_) / ("box-" + s + "-" + mode + ".svg")).string());
+        render_intervals(
+            srs,
+            {fmt::format("{}: success rate over {} random missions, Wilson 95 % interval", d.label, opt_.runs), sub,
+             "SR"},
+            (fs::path(folder_) / ("sr-" + s + "-" + mode + ".svg")).string());
+        add_file("box-" + s + "-" + mode + ".svg");
+        add_file("sr-" + s + "-" + mode + ".svg");
+      }
       mission_figures(*sc, d.label, rs, mcosts);
       ++maps_done_;
     }
@@ -1000,13 +1016,25 @@ class SuiteRun {
                         1e3 * equal_time_[d.label]) +
             stats_table(runs_, d.label, planner_names_, "equal-time") + "\n";
       md += fmt::format(
-          "Figures: [F over the missions](box-{0}.svg), [the original's paths on missions "
-          "1-{1}](paths-{0}-original.svg), "
-          "[the evolved planner's paths on missions 1-{1}](paths-{0}-evolved.svg){2}\n\n",
+          "Figures: F over the missions [native](box-{0}-native.svg) and [at equal time](box-{0}-equal-time.svg), SR "
+          "[native](sr-{0}-native.svg) and [at equal time](sr-{0}-equal-time.svg), [the original's paths on missions "
+          "1-{1}](paths-{0}-original.svg), [the evolved planner's paths on missions 1-{1}](paths-{0}-evolved.svg){2}"
+          "{3}{4}\n\n",
           slug(d.label), std::min(kMissionsShown, opt_.runs),
-          opt_.view ? fmt::format(", [3-D view of mission 1](view-{}.html)", slug(d.label)) : "");
+          opt_.view ? fmt::format(", [3-D view of mission 1](view-{}.html)", slug(d.label)) : "",
+          link_if_written(", [EP's planner]({})", slug(d.label) + "-evolved.json"),
+          link_if_written(", [EP's convergence]({})", slug(d.label) + "-evolved-convergence.svg"));
     }
     write_text("report.md", md);
+  }
+
+  /// `pattern` with the path of `file` from this suite's folder: its own, or
+  /// the density suite's, whose evolutions `bench all` flies in the missions
+  /// suite; "" when neither has it.
+  std::string link_if_written(const std::string& pattern, const std::string& file) const {
+    for (const std::string& rel : {file, "../density/" + file})
+      if (fs::exists(fs::path(folder_) / rel)) return fmt::format(fmt::runtime(pattern), rel);
+    return "";
   }
 
   void write_common() { write_text("runs.csv", runs_csv(runs_)); }

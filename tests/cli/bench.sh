@@ -89,6 +89,9 @@ for suite, maps in expected.items():
     if suite != "missions": needles.append("Goals (issue 8)")
     for needle in needles:
         if needle not in report: fail(f"{suite}: report lacks {needle!r}")
+    # Every figure and file the report links is in the folder.
+    for link in re.findall(r"\]\(([^)#]+)\)", report):
+        if "://" not in link and not os.path.exists(os.path.join(d, link)): fail(f"{suite}: report links {link}, not written")
     paper = {"density": "1.38", "terrain": "1.02", "missions": "7.49", "comparison": "96.5"}[suite]
     if paper not in report: fail(f"{suite}: the paper's figure {paper} is not in the report")
     views = [f for f in os.listdir(d) if f.startswith("view-") and f.endswith(".html")]
