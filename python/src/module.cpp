@@ -15,10 +15,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "evoprog/api/plan.hpp"
 #include "evoprog/bench/stats.hpp"
+#include "evoprog/bench/suite.hpp"
 #include "evoprog/core/error.hpp"
 #include "evoprog/core/memory.hpp"
 #include "evoprog/core/rng.hpp"
@@ -576,6 +578,93 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
   return e;
 }
 
+// ------------------------------------------------------------------ bench suites
+
+/// The folder that holds paper/: $EVOPROG_DATA, else the repository's data/ (as `evoprog bench`).
+std::string default_data_dir() {
+  if (const char* e = std::getenv("EVOPROG_DATA")) return e;
+  return EVOPROG_DATA_DIR;
+}
+
+py::dict run_dict(const bench::RunRecord& r) {
+  py::dict d;
+  d["suite"] = r.suite, d["scenario"] = r.scenario, d["planner"] = r.planner, d["mode"] = r.mode;
+  d["limit_s"] = r.limit_s, d["run"] = r.run, d["seed"] = r.seed;
+  d["start"] = py::make_tuple(r.start_x, r.start_y), d["goal"] = py::make_tuple(r.goal_x, r.goal_y);
+  d["fitness"] = r.eval.fitness, d["violation"] = r.eval.g.total(), d["success"] = r.eval.success;
+  d["strict_success"] = r.strict_success, d["wall_s"] = r.wall_s, d["model_s"] = r.model_s;
+  d["evaluations"] = r.evaluations, d["generations"] = r.generations, d["status"] = r.status;
+  return d;
+}
+
+/// A stop asked from Python (an exception in progress, or Ctrl-C): unwinds the
+/// suite; the Python error itself is raised again by bench_py.
+struct SuiteStopped : std::runtime_error {
+  SuiteStopped() : std::runtime_error("the bench suite was stopped from Python") {}
+};
+
+py::list bench_py(const std::string& suite, int runs, int anytime_runs, double budget_s, std::uint64_t seed,
+                  int threads, const py::handle& output, const std::vector<std::string>& planners,
+                  const py::handle& data, bool quick, bool view, int evolve_missions, const py::object& progress) {
+  // As `evoprog bench` (apps/evoprog/bench.cpp): --quick sets the small sizes
+  // that the other arguments do not give.
+  bench::SuiteOptions o;
+  if (quick) o = bench::quick_options(o);
+  if (runs > 0) o.runs = runs;
+  if (anytime_runs > 0) o.anytime_runs = anytime_runs;
+  if (budget_s > 0) o.evolve_budget_s = budget_s;
+  if (runs < 0) throw ConfigError(fmt::format("runs {}: must be 1 or more (0: the default)", runs));
+  if (anytime_runs < 0) throw ConfigError(fmt::format("anytime_runs {}: must be 0 (= runs) or more", anytime_runs));
+  if (!(budget_s >= 0) || !std::isfinite(budget_s))
+    throw ConfigError(fmt::format("budget_s {}: must be 0 (the default) or more", budget_s));
+  if (threads < 0) throw ConfigError(fmt::format("threads {}: must be 0 (all cores) or more", threads));
+  if (evolve_missions < 1)
+    throw ConfigError(fmt::format("evolve_missions {}: at least 1 (the map's own mission)", evolve_missions));
+  o.seed = seed, o.threads = threads, o.view = view, o.evolve_missions = evolve_missions, o.planners = planners;
+  o.output_dir = fspath(output);
+  o.data_dir = data.is_none() ? default_data_dir() : fspath(data);
+  o.command = fmt::format("evoprog.bench(\"{}\", ...) from Python", suite);
+  // progress(dict) under the suite's lock, from whichever thread ran the work:
+  // an exception it raises, or Ctrl-C seen on the calling thread, stops the suite.
+  const std::thread::id caller = std::this_thread::get_id();
+  std::optional<py::error_already_set> stopped;
+  o.progress = [&](const bench::Progress& p) {
+    py::gil_scoped_acquire gil;
+    if (stopped) throw SuiteStopped();
+    try {
+      if (std::this_thread::get_id() == caller && PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (!progress.is_none()) {
+        py::dict d;
+        d["suite"] = p.suite, d["scenario"] = p.scenario, d["phase"] = p.phase, d["done"] = p.done;
+        d["total"] = p.total, d["elapsed_s"] = p.elapsed_s;
+        d["left_s"] = p.left_s >= 0 ? py::object(py::float_(p.left_s)) : py::object(py::none());
+        progress(d);
+      }
+    } catch (py::error_already_set& e) {
+      stopped.emplace(std::move(e));
+      throw SuiteStopped();
+    }
+  };
+  std::vector<bench::SuiteResult> results;
+  try {
+    py::gil_scoped_release release;
+    results = bench::run_suites(suite, o);
+  } catch (const SuiteStopped&) {
+    if (stopped) throw std::move(*stopped);
+    throw;
+  }
+  py::list out;
+  for (const auto& r : results) {
+    py::dict d;
+    d["suite"] = r.suite, d["folder"] = r.folder, d["files"] = r.files;
+    py::list rows;
+    for (const auto& rec : r.runs) rows.append(run_dict(rec));
+    d["runs"] = rows;
+    out.append(d);
+  }
+  return out;
+}
+
 // ------------------------------------------------------------------ genomes
 
 py::dict decode_py(const py::handle& genome) {
@@ -837,6 +926,18 @@ PYBIND11_MODULE(evoprog, m) {
         "on the missions (as `evoprog evolve --calibrate`); progress(record) is called "
         "after every generation with a dict (generation, best_f_ep, ...); returning False stops the evolution. "
         "Returns an Evolved.");
+
+  m.def("bench", &bench_py, py::arg("suite"), py::kw_only(), py::arg("runs") = 0, py::arg("anytime_runs") = 0,
+        py::arg("budget_s") = 0.0, py::arg("seed") = 1, py::arg("threads") = 0, py::arg("output") = "bench-results",
+        py::arg("planners") = std::vector<std::string>{}, py::arg("data") = py::none(), py::arg("quick") = false,
+        py::arg("view") = false, py::arg("evolve_missions") = 1, py::arg("progress") = py::none(),
+        "The paper's experiments at equal budgets (as `evoprog bench SUITE`; docs/bench.md): suite is density, "
+        "terrain, missions, comparison or all; writes report.md, runs.csv, the figures and EP's planner files into "
+        "output/SUITE/. runs (100), anytime_runs (= runs) and budget_s (EP's evolution per map, 60) take their "
+        "defaults at 0, or quick's small sizes; planners: registry names or planner files (EP is always in); data: "
+        "the folder holding paper/ ($EVOPROG_DATA or the repository's data/). progress(dict) is called at most "
+        "twice a second; an exception it raises, or Ctrl-C, stops the suite and is raised. Returns a list of "
+        "{suite, folder, files, runs}, runs a list of dicts (the rows of runs.csv, in part).");
 
   m.def("keep_freed_memory", &keep_freed_memory,
         "Keeps the heap memory a planner run frees for the next run (glibc: no trimming), for steady times when "

@@ -322,6 +322,41 @@ def test_evolve_bad_options_name_the_option():
         evoprog.evolve(onboard="nope")
 
 
+def test_bench_suite_writes_its_report_and_rows(tmp_path):
+    # As `evoprog bench terrain --quick`, tiny: the GA and EP on the paper's four terrains.
+    seen = []
+    out = evoprog.bench("terrain", quick=True, runs=1, anytime_runs=1, budget_s=0.5, planners=["ga"], threads=2,
+                        output=tmp_path, progress=seen.append)
+    assert [r["suite"] for r in out] == ["terrain"]
+    folder = pathlib.Path(out[0]["folder"])
+    assert folder == tmp_path / "terrain" and (folder / "report.md").exists() and (folder / "runs.csv").exists()
+    assert all((folder / f).exists() for f in out[0]["files"])
+    runs = out[0]["runs"]
+    # 4 maps x 2 planners x (native, uniform, equal time, 6 anytime limits), one run each.
+    assert len(runs) == 4 * 2 * 9
+    assert {r["planner"] for r in runs} == {"ga", "EP"}
+    assert {r["mode"] for r in runs} == {"native", "uniform", "equal-time", "anytime"}
+    with open(folder / "runs.csv") as f:
+        assert sum(1 for _ in f) == len(runs) + 1
+    assert seen and {"suite", "scenario", "phase", "done", "total"} <= set(seen[-1])
+
+
+def test_bench_stops_on_a_progress_error_and_refuses_bad_input(tmp_path):
+    def progress(p):
+        raise KeyError("from progress")
+
+    with pytest.raises(KeyError, match="from progress"):
+        evoprog.bench("terrain", quick=True, runs=1, anytime_runs=1, budget_s=0.5, planners=["ga"], threads=2,
+                      output=tmp_path / "a", progress=progress)
+    with pytest.raises(evoprog.ConfigError, match="unknown suite 'nope'"):
+        evoprog.bench("nope", output=tmp_path / "b")
+    with pytest.raises(evoprog.ConfigError, match="unknown planner 'no-such'"):
+        evoprog.bench("terrain", planners=["no-such"], output=tmp_path / "c")
+    with pytest.raises(evoprog.ConfigError, match="runs -1"):
+        evoprog.bench("terrain", runs=-1, output=tmp_path / "d")
+    assert not (tmp_path / "b").exists() and not (tmp_path / "c").exists() and not (tmp_path / "d").exists()
+
+
 def test_decode_and_explain():
     d = evoprog.decode(GA_GENOME)
     assert len(d) == 32 and "#CP" in d and "Cv" in d

@@ -473,13 +473,13 @@ class SuiteRun {
       : suite_(std::move(suite)), opt_(opt), cache_(cache) {
     t0_ = std::chrono::steady_clock::now();
     folder_ = (fs::path(opt_.output_dir) / suite_).string();
-    fs::create_directories(folder_);
-    // Unknown names and unreadable planner files fail before any work.
+    // Unknown names and unreadable planner files fail before any work (and before the folder is made).
     if (opt_.planners.empty()) {
       for (const auto& np : named_planners()) rows_.push_back(registry_row(np));
     } else {
       for (const auto& n : opt_.planners) rows_.push_back(planner_row(n));
     }
+    fs::create_directories(folder_);
   }
 
   SuiteResult run() {
