@@ -18,12 +18,15 @@ gtest_discover_tests(evoprog_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME fuzz.genomes10k COMMAND evoprog_tests --gtest_filter=GenomeFuzz.*)
 set_tests_properties(fuzz.genomes10k PROPERTIES LABELS fuzz ENVIRONMENT EVOPROG_FUZZ_GENOMES=10000 TIMEOUT 7200)
 
-# Slow statistical tests: ctest -L statistical
+# Slow statistical tests: ctest -L statistical. Their evolutions have a
+# wall-time budget (and use every core), so they run one at a time even under
+# ctest -j: two at once on 2 cores halve each one's generations and fail
+# (measured 2026-12-20: 2 of 4 failed under -j2, all 4 pass alone).
 file(GLOB EVOPROG_STAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/statistical/*.cpp)
 if(EVOPROG_STAT_SOURCES)
   add_executable(evoprog_stat_tests ${EVOPROG_STAT_SOURCES})
   target_link_libraries(evoprog_stat_tests PRIVATE evoprog evoprog_warnings GTest::gtest_main fmt::fmt)
-  gtest_discover_tests(evoprog_stat_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS statistical)
+  gtest_discover_tests(evoprog_stat_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS statistical RUN_SERIAL TRUE)
 endif()
 
 # End-to-end checks of the CLI: $1 the CLI, $2 the repository's data/, $3 the
