@@ -24,8 +24,6 @@ endif()
 pybind11_add_module(evoprog_python MODULE src/module.cpp)
 set_target_properties(evoprog_python PROPERTIES OUTPUT_NAME evoprog LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(evoprog_python PRIVATE evoprog evoprog_warnings nlohmann_json::nlohmann_json)
-# evoprog.bench() finds the paper's maps as `evoprog bench` does (EVOPROG_DATA overrides).
-target_compile_definitions(evoprog_python PRIVATE EVOPROG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 if(EVOPROG_TESTS)
   # pytest over python/tests; skipped (exit 77) when pytest is missing.

@@ -13,6 +13,8 @@ add_library(evoprog::evoprog ALIAS evoprog)
 target_include_directories(evoprog PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(evoprog PUBLIC EVOPROG_VERSION="${PROJECT_VERSION}")
+# The paper's maps of the bench suites when no data folder is given (bench::default_data_dir).
+set_source_files_properties(bench/suite.cpp PROPERTIES COMPILE_DEFINITIONS EVOPROG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(evoprog
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:evoprog_warnings> $<BUILD_INTERFACE:evoprog_fp> fmt::fmt GDAL::GDAL PkgConfig::CAIRO

@@ -2,5 +2,3 @@ file(GLOB EVOPROG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_executable(evoprog_cli ${EVOPROG_CLI_SOURCES})
 set_target_properties(evoprog_cli PROPERTIES OUTPUT_NAME evoprog)
 target_link_libraries(evoprog_cli PRIVATE evoprog evoprog_warnings CLI11::CLI11 fmt::fmt)
-# Where `evoprog bench` finds the paper's maps by default (data/paper); $EVOPROG_DATA or --data override it.
-target_compile_definitions(evoprog_cli PRIVATE EVOPROG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -31,27 +30,19 @@ std::string minutes(double s) {
   return fmt::format("{:.1f} min", s / 60);
 }
 
-std::string default_data_dir() {
-  if (const char* e = std::getenv("EVOPROG_DATA")) return e;
-  return EVOPROG_DATA_DIR;
-}
-
 int run_bench(const std::string& suite, const BenchArgs& a, const std::string& command) {
   bench::SuiteOptions o;
   if (a.quick) o = bench::quick_options(o);
   if (!a.quick || a.runs != 100) o.runs = a.runs;
   if (a.anytime_runs > 0) o.anytime_runs = a.anytime_runs;
   if (!a.quick || a.budget != "60s") o.evolve_budget_s = parse_duration(a.budget, "--budget");
-  if (a.threads < 0) throw ConfigError(fmt::format("--threads {}: must be 0 (all cores) or more", a.threads));
   o.threads = a.threads;
   o.seed = a.seed;
   o.output_dir = a.output;
-  o.data_dir = a.data.empty() ? default_data_dir() : a.data;
+  o.data_dir = a.data;
   o.planners = a.planners;
   o.command = command;
   o.view = a.view;
-  if (a.evolve_missions < 1)
-    throw ConfigError(fmt::format("--evolve-missions {}: at least 1 (the map's own mission)", a.evolve_missions));
   o.evolve_missions = a.evolve_missions;
   const bool tty = isatty(fileno(stderr)) != 0;
   std::size_t width = 0;

@@ -580,12 +580,6 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
 
 // ------------------------------------------------------------------ bench suites
 
-/// The folder that holds paper/: $EVOPROG_DATA, else the repository's data/ (as `evoprog bench`).
-std::string default_data_dir() {
-  if (const char* e = std::getenv("EVOPROG_DATA")) return e;
-  return EVOPROG_DATA_DIR;
-}
-
 py::dict run_dict(const bench::RunRecord& r) {
   py::dict d;
   d["suite"] = r.suite, d["scenario"] = r.scenario, d["planner"] = r.planner, d["mode"] = r.mode;
@@ -617,12 +611,9 @@ py::list bench_py(const std::string& suite, int runs, int anytime_runs, double b
   if (anytime_runs < 0) throw ConfigError(fmt::format("anytime_runs {}: must be 0 (= runs) or more", anytime_runs));
   if (!(budget_s >= 0) || !std::isfinite(budget_s))
     throw ConfigError(fmt::format("budget_s {}: must be 0 (the default) or more", budget_s));
-  if (threads < 0) throw ConfigError(fmt::format("threads {}: must be 0 (all cores) or more", threads));
-  if (evolve_missions < 1)
-    throw ConfigError(fmt::format("evolve_missions {}: at least 1 (the map's own mission)", evolve_missions));
   o.seed = seed, o.threads = threads, o.view = view, o.evolve_missions = evolve_missions, o.planners = planners;
   o.output_dir = fspath(output);
-  o.data_dir = data.is_none() ? default_data_dir() : fspath(data);
+  if (!data.is_none()) o.data_dir = fspath(data);
   o.command = fmt::format("evoprog.bench(\"{}\", ...) from Python", suite);
   // progress(dict) under the suite's lock, from whichever thread ran the work:
   // an exception it raises, or Ctrl-C seen on the calling thread, stops the suite.

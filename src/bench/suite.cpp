@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,11 @@ namespace fs = std::filesystem;
 const std::vector<std::string>& suite_names() {
   static const std::vector<std::string> n = {"density", "terrain", "missions", "comparison", "all"};
   return n;
+}
+
+std::string default_data_dir() {
+  if (const char* e = std::getenv("EVOPROG_DATA")) return e;
+  return EVOPROG_DATA_DIR;
 }
 
 SuiteOptions quick_options(SuiteOptions o) {
@@ -126,7 +132,7 @@ const std::vector<PaperComparison>& paper_comparison() {
 
 std::shared_ptr<const Scenario> load_def(const ScenarioDef& d, const SuiteOptions& opt) {
   if (!d.preset.empty()) return std::make_shared<const Scenario>(generate_preset(d.preset, 1));
-  const fs::path p = fs::path(opt.data_dir) / "paper" / d.file;
+  const fs::path p = fs::path(opt.data_dir.empty() ? default_data_dir() : opt.data_dir) / "paper" / d.file;
   if (!fs::exists(p))
     throw InputError(
         fmt::format("bench: map {} not found (give --data DIR, the folder that holds paper/)", p.string()));
@@ -672,24 +678,10 @@ class SuiteRun {
                            suite_ == "comparison" ? "every planner (run 0)" : "original and evolved planner (run 0)");
     render_map(sc, shown, mo, (fs::path(folder_) / ("paths-" + s + ".svg")).string());
     add_file("paths-" + s + ".svg");
-    for (const std::string mode : {"native", "uniform", "equal-time"}) {
-      std::vector<BoxSeries> box;
-      std::vector<IntervalPoint> srs;
-      for (const auto& name : planner_names_) {
-        const auto rs = select(runs_, label, name, mode);
-        if (rs.empty()) continue;
-        const Summary sm = summarise(rs);
-        box.push_back({name, sm.fitness});
-        srs.push_back({name, sm.sr.p, sm.sr.lo, sm.sr.hi});
-      }
-      const std::string sub = fmt::format("{} budget, {} runs per planner", mode, opt_.runs);
-      render_box_plot(box, {fmt::format("{}: fitness F per planner", label), sub, "F (lower is better)"},
-                      (fs::path(folder_) / ("box-" + s + "-" + mode + ".svg")).string());
-      render_intervals(srs, {fmt::format("{}: success rate with its Wilson 95 % interval", label), sub, "SR"},
-                       (fs::path(folder_) / ("sr-" + s + "-" + mode + ".svg")).string());
-      add_file("box-" + s + "-" + mode + ".svg");
-      add_file("sr-" + s + "-" + mode + ".svg");
-    }
+    for (const std::string mode : {"native", "uniform", "equal-time"})
+      mode_figures(label, mode, fmt::format("{}: fitness F per planner", label),
+                   fmt::format("{}: success rate with its Wilson 95 % interval", label),
+                   fmt::format("{} budget, {} runs per planner", mode, opt_.runs));
     std::vector<Curve> sr_curves, f_curves;
     for (const auto& name : planner_names_) {
       Curve a{name, {}, {}}, b{name, {}, {}};
@@ -711,6 +703,27 @@ class SuiteRun {
                    "running-time limit (ms, log scale)"},
                   "SR %", "mean F", (fs::path(folder_) / ("anytime-" + s + ".svg")).string());
     add_file("anytime-" + s + ".svg");
+  }
+
+  /// box-MAP-MODE.svg (F per planner) and sr-MAP-MODE.svg (SR with its Wilson
+  /// interval) of one budget mode, over every planner that ran in it.
+  void mode_figures(const std::string& label, const std::string& mode, const std::string& f_title,
+                    const std::string& sr_title, const std::string& subtitle) {
+    std::vector<BoxSeries> box;
+    std::vector<IntervalPoint> srs;
+    for (const auto& name : planner_names_) {
+      const auto rs = select(runs_, label, name, mode);
+      if (rs.empty()) continue;
+      const Summary sm = summarise(rs);
+      box.push_back({name, sm.fitness});
+      srs.push_back({name, sm.sr.p, sm.sr.lo, sm.sr.hi});
+    }
+    const std::string s = slug(label);
+    render_box_plot(box, {f_title, subtitle, "F (lower is better)"},
+                    (fs::path(folder_) / ("box-" + s + "-" + mode + ".svg")).string());
+    render_intervals(srs, {sr_title, subtitle, "SR"}, (fs::path(folder_) / ("sr-" + s + "-" + mode + ".svg")).string());
+    add_file("box-" + s + "-" + mode + ".svg");
+    add_file("sr-" + s + "-" + mode + ".svg");
   }
 
   Path3 path_of_run(const Scenario& sc, const std::string& name, const RunRecord& rec) {
@@ -785,29 +798,11 @@ class SuiteRun {
       });
       for (auto& j : jobs) runs_.push_back(j.rec);
       add_ep_equal_time(d.label, t_equal);
-      const std::string s = slug(d.label);
-      for (const std::string mode : {"native", "equal-time"}) {
-        std::vector<BoxSeries> box;
-        std::vector<IntervalPoint> srs;
-        for (const auto& name : planner_names_) {
-          const auto sel = select(runs_, d.label, name, mode);
-          if (sel.empty()) continue;
-          const Summary sm = summarise(sel);
-          box.push_back({name, sm.fitness});
-          srs.push_back({name, sm.sr.p, sm.sr.lo, sm.sr.hi});
-        }
-        const std::string sub = mode == "native" ? std::string("native budgets")
-                                                 : fmt::format("equal time: EP's median, {:.1f} ms", 1e3 * t_equal);
-        render_box_plot(box, {fmt::format("{}: fitness F over {} random missions", d.label, opt_.runs), sub, "F"},
-                        (fs::path(folder_) / ("box-" + s + "-" + mode + ".svg")).string());
-        render_intervals(
-            srs,
-            {fmt::format("{}: success rate over {} random missions, Wilson 95 % interval", d.label, opt_.runs), sub,
-             "SR"},
-            (fs::path(folder_) / ("sr-" + s + "-" + mode + ".svg")).string());
-        add_file("box-" + s + "-" + mode + ".svg");
-        add_file("sr-" + s + "-" + mode + ".svg");
-      }
+      for (const std::string mode : {"native", "equal-time"})
+        mode_figures(d.label, mode, fmt::format("{}: fitness F over {} random missions", d.label, opt_.runs),
+                     fmt::format("{}: success rate over {} random missions, Wilson 95 % interval", d.label, opt_.runs),
+                     mode == "native" ? std::string("native budgets")
+                                      : fmt::format("equal time: EP's median, {:.1f} ms", 1e3 * t_equal));
       mission_figures(*sc, d.label, rs, mcosts);
       ++maps_done_;
     }
@@ -1022,18 +1017,18 @@ class SuiteRun {
           "{3}{4}\n\n",
           slug(d.label), std::min(kMissionsShown, opt_.runs),
           opt_.view ? fmt::format(", [3-D view of mission 1](view-{}.html)", slug(d.label)) : "",
-          link_if_written(", [EP's planner]({})", slug(d.label) + "-evolved.json"),
-          link_if_written(", [EP's convergence]({})", slug(d.label) + "-evolved-convergence.svg"));
+          link_if_written("EP's planner", slug(d.label) + "-evolved.json"),
+          link_if_written("EP's convergence", slug(d.label) + "-evolved-convergence.svg"));
     }
     write_text("report.md", md);
   }
 
-  /// `pattern` with the path of `file` from this suite's folder: its own, or
-  /// the density suite's, whose evolutions `bench all` flies in the missions
+  /// ", [text](path)" to `file` from this suite's folder: its own, or the
+  /// density suite's, whose evolutions `bench all` flies in the missions
   /// suite; "" when neither has it.
-  std::string link_if_written(const std::string& pattern, const std::string& file) const {
+  std::string link_if_written(const std::string& text, const std::string& file) const {
     for (const std::string& rel : {file, "../density/" + file})
-      if (fs::exists(fs::path(folder_) / rel)) return fmt::format(fmt::runtime(pattern), rel);
+      if (fs::exists(fs::path(folder_) / rel)) return fmt::format(", [{}]({})", text, rel);
     return "";
   }
 
@@ -1087,6 +1082,10 @@ std::vector<SuiteResult> run_suites(const std::string& suite, const SuiteOptions
     throw ConfigError(fmt::format("bench --anytime-runs {}: must be 0 or more", opt.anytime_runs));
   if (!(opt.evolve_budget_s > 0))
     throw ConfigError(fmt::format("bench --budget {:g} s: must be positive", opt.evolve_budget_s));
+  if (opt.threads < 0) throw ConfigError(fmt::format("bench --threads {}: must be 0 (all cores) or more", opt.threads));
+  if (opt.evolve_missions < 1)
+    throw ConfigError(
+        fmt::format("bench --evolve-missions {}: at least 1 (the map's own mission)", opt.evolve_missions));
   if (opt.output_dir.empty()) throw ConfigError("bench: give --output DIR");
   for (double l : opt.anytime_s)
     if (!(l > 0)) throw ConfigError(fmt::format("bench: anytime limit {:g} s must be positive", l));

@@ -1036,23 +1036,22 @@ void draw_map(cairo_t* cr, const Layout& L, const Scenario& s, const std::vector
   }
   cairo_restore(cr);
 
-  // Start and goal stay visible even at the border of the map.
+  // Start and goal stay visible even at the border of the map: the
+  // scenario's, or each path's own (MapOptions::path_ends), a little smaller.
+  const auto mark_ends = [&](double x0, double y0, double x1, double y1, const std::string& tag, double r) {
+    const double sx = v.X(x0), sy = v.Y(y0), gx = v.X(x1), gy = v.Y(y1);
+    draw_start_marker(cr, sx, sy, r * u, u);
+    draw_goal_marker(cr, gx, gy, (r + 1) * u, u);
+    place_marker_label(cr, "S" + tag, sx, sy, v, paths, st);
+    place_marker_label(cr, "T" + tag, gx, gy, v, paths, st);
+  };
   if (L.path_ends) {
     for (std::size_t i = 0; i < paths.size(); ++i) {
       const Path3& p = paths[i].waypoints;
-      if (p.size() == 0) continue;
-      const double sx = v.X(p.x.front()), sy = v.Y(p.y.front()), gx = v.X(p.x.back()), gy = v.Y(p.y.back());
-      draw_start_marker(cr, sx, sy, 7 * u, u);
-      draw_goal_marker(cr, gx, gy, 8 * u, u);
-      place_marker_label(cr, fmt::format("S{}", i + 1), sx, sy, v, paths, st);
-      place_marker_label(cr, fmt::format("T{}", i + 1), gx, gy, v, paths, st);
+      if (p.size() > 0) mark_ends(p.x.front(), p.y.front(), p.x.back(), p.y.back(), std::to_string(i + 1), 7);
     }
   } else {
-    const double sx = v.X(s.start.x), sy = v.Y(s.start.y), gx = v.X(s.goal.x), gy = v.Y(s.goal.y);
-    draw_start_marker(cr, sx, sy, 8 * u, u);
-    draw_goal_marker(cr, gx, gy, 9 * u, u);
-    place_marker_label(cr, "S", sx, sy, v, paths, st);
-    place_marker_label(cr, "T", gx, gy, v, paths, st);
+    mark_ends(s.start.x, s.start.y, s.goal.x, s.goal.y, "", 8);
   }
 
   draw_axes(cr, v, L.map_tx, L.map_ty, st, false, "x", "y", L.ytitle_x);

@@ -30,7 +30,7 @@ struct SuiteOptions {
   std::uint64_t seed = 1;             ///< master seed: every run's seed derives from it
   int threads = 0;                    ///< 0: all cores
   std::string output_dir;             ///< one folder per suite is made in it
-  std::string data_dir;               ///< the folder holding paper/ (the repository's data/)
+  std::string data_dir;               ///< the folder holding paper/ ("": default_data_dir())
   std::vector<std::string> planners;  ///< registry names or planner files (.json) (empty: every registry planner)
   std::vector<double> anytime_s{0.005, 0.01, 0.02, 0.05, 0.1, 0.2};  ///< the anytime limits
   std::string command;                                               ///< the command line, written into the report
@@ -39,6 +39,10 @@ struct SuiteOptions {
   int evolve_missions = 1;  ///< missions suite: EP evolves on the map's own mission and K-1 random ones
   std::function<void(const Progress&)> progress;  ///< called under a lock, at most twice a second
 };
+
+/// The folder holding the paper's maps (paper/) when SuiteOptions::data_dir
+/// is empty: $EVOPROG_DATA, else the repository's data/.
+std::string default_data_dir();
 
 /// The small sizes of `--quick` (a few minutes on 2 cores): 4 runs, 3 anytime
 /// runs, 6 s of evolution, applied to `o`'s defaults unless set.
