@@ -59,8 +59,19 @@ int run_bench(const std::string& suite, const BenchArgs& a, const std::string& c
       }
       std::fflush(stderr);
     };
-  std::filesystem::create_directories(a.output);
-  const auto results = bench::run_suites(suite, o);
+  make_output_folder(a.output, "--output");
+  // Ctrl-C or SIGTERM: the runs under way finish, the completed ones are written (runs.csv).
+  InterruptGuard guard;
+  o.cancel = &g_cancel;
+  std::vector<bench::SuiteResult> results;
+  try {
+    results = bench::run_suites(suite, o);
+  } catch (const bench::Interrupted& e) {
+    if (tty && width > 0) fmt::print(stderr, "\n");
+    fmt::print(stderr, "evoprog: {} by {}{}\n", e.what(), guard.signal_name(),
+               suite == "all" ? "; the suites before it are whole" : "");
+    return 128 + guard.signal();
+  }
   if (tty && width > 0) fmt::print(stderr, "\n");
   for (const auto& r : results)
     fmt::print("{}: {} runs; wrote {}/report.md, runs.csv and {} more files\n", r.suite, r.runs.size(), r.folder,

@@ -2,8 +2,10 @@
 // The evoprog commands, shared between main.cpp (parsing) and the command files.
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,8 +16,30 @@
 
 namespace evoprog::cli {
 
+/// Set by the first SIGINT/SIGTERM while an InterruptGuard lives (interrupt.cpp).
+extern std::atomic<bool> g_cancel;
+
+/// Routes SIGINT and SIGTERM to g_cancel while alive (a second signal ends
+/// the process at once); the previous handlers come back afterwards.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  /// The signal received (0: none).
+  int signal() const;
+  const char* signal_name() const;
+
+ private:
+  struct Saved;
+  std::unique_ptr<Saved> saved_;
+};
+
 /// Refuses to start a run whose output would land in a folder that does not exist.
 void check_output_folder(const std::string& path, const char* flag);
+/// Creates the folder DIR given to FLAG (and its parents); an InputError naming both when it cannot.
+void make_output_folder(const std::string& dir, const char* flag);
 /// Refuses an image output that is neither .svg nor .png.
 void check_image_extension(const std::string& path, const char* flag, const char* what);
 /// "60s", "5m", "500ms", "1h", or a plain number of seconds; throws ConfigError naming `flag`.

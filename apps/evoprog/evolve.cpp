@@ -2,10 +2,8 @@
 // command line (docs/programmer.md, docs/formats.md). Parse the flags, build
 // the missions, run the library's Programmer, print and write the outputs.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 
 #include <algorithm>
 #include <cmath>
@@ -185,42 +183,6 @@ class Progress final : public EvolveObserver {
   std::string phase_;
 };
 
-/// Set by the first SIGINT/SIGTERM during an evolution (issue 13); the
-/// evolution then stops between planner runs and keeps its work.
-std::atomic<bool> g_cancel{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void on_interrupt(int sig) {
-  // A second signal ends at once (only async-signal-safe calls here).
-  if (g_cancel.load()) _exit(128 + sig);
-  g_signal = sig;
-  g_cancel.store(true);
-}
-
-/// Installs on_interrupt for SIGINT and SIGTERM while alive.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_cancel.store(false);
-    g_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_interrupt;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
-
 std::string constraint_vector(const Constraints& g) {
   return fmt::format("[{:.3g}, {:.3g}, {:.3g}, {:.3g}, {:.3g}]", g.climb, g.glide, g.min_height, g.no_fly, g.range);
 }
@@ -360,7 +322,7 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   Progress progress(opt, lead, lead && !a.quiet);
   const Evolved ev = evolve(req, progress);
   progress.finish();
-  const int sig = g_signal;
+  const int sig = guard.signal();
   if (!lead) return ev.interrupted ? 128 + sig : 0;
   if (!ev.has_result) {
     fmt::print(stderr, "evoprog: interrupted by signal {} before the first generation was scored: nothing written\n",
@@ -380,7 +342,7 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
     std::string list;
     for (const auto& w : wrote) list += (list.empty() ? "" : ", ") + w;
     fmt::print("interrupted  by {} after {} complete generations; best so far {} (not re-scored)\n",
-               sig == SIGTERM ? "SIGTERM" : "SIGINT", pf.generations, genome_to_hex(best));
+               guard.signal_name(), pf.generations, genome_to_hex(best));
     if (!wrote.empty()) fmt::print("wrote        {}\n", list);
     return 128 + sig;
   }

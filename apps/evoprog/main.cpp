@@ -48,6 +48,14 @@ void check_output_folder(const std::string& path, const char* flag) {
     throw ev::InputError(fmt::format("{} {}: folder '{}' does not exist", flag, path, dir.string()));
 }
 
+void make_output_folder(const std::string& dir, const char* flag) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw ev::InputError(fmt::format("{} {}: cannot create the folder ({})", flag, dir,
+                                     ec ? ec.message() : std::string("a file is in the way")));
+}
+
 void check_view_extension(const std::string& path, const char* flag) {
   if (path.empty()) return;
   const auto ext = std::filesystem::path(path).extension().string();

@@ -1,6 +1,7 @@
 """pytest for the Python module evoprog (python/src/module.cpp): scenarios,
 plan, errors, a cost model written in Python, evolve, genomes. Run by ctest
 python.pytest with PYTHONPATH at the built module (build/python)."""
+import csv
 import json
 import os
 import pathlib
@@ -355,6 +356,27 @@ def test_bench_stops_on_a_progress_error_and_refuses_bad_input(tmp_path):
     with pytest.raises(evoprog.ConfigError, match="runs -1"):
         evoprog.bench("terrain", runs=-1, output=tmp_path / "d")
     assert not (tmp_path / "b").exists() and not (tmp_path / "c").exists() and not (tmp_path / "d").exists()
+
+
+def test_a_stopped_bench_keeps_the_runs_it_completed(tmp_path):
+    # Stopped during the first map's runs: the evolutions and the runs done are
+    # kept in runs.csv, and no report claims the part is the whole.
+    def progress(p):
+        if p["phase"].startswith("runs") and p["done"] >= 2:
+            raise KeyError("enough")
+
+    with pytest.raises(KeyError, match="enough"):
+        evoprog.bench("terrain", quick=True, runs=8, anytime_runs=1, budget_s=0.5, planners=["ga"], threads=1,
+                      output=tmp_path, progress=progress)
+    folder = tmp_path / "terrain"
+    with open(folder / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    # Whole, the suite has 4 maps x 2 planners x (8 native + 8 uniform + 8 equal time + 6 anytime);
+    # it stopped within the first map's first phase (progress comes at most twice a second).
+    assert 2 <= len(rows) <= 2 * (8 + 8)
+    assert len({r["scenario"] for r in rows}) == 1 and {r["mode"] for r in rows} <= {"native", "uniform"}
+    assert all(r["fitness"] for r in rows)
+    assert not (folder / "report.md").exists()
 
 
 def test_decode_and_explain():

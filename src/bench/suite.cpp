@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -188,7 +189,7 @@ struct Evolved {
 };
 
 Evolved evolve_on(const std::vector<std::shared_ptr<const CostModel>>& missions, const ScenarioRef& ref,
-                  const SuiteOptions& opt, const FixedFields& fixed, std::uint64_t seed,
+                  const SuiteOptions& opt, const FixedFields& fixed, std::uint64_t seed, const std::atomic<bool>& stop,
                   const std::function<void(double)>& tick) {
   ProgrammerOptions o;
   o.cluster = 16;
@@ -202,7 +203,9 @@ Evolved evolve_on(const std::vector<std::shared_ptr<const CostModel>>& missions,
   o.fixed = fixed;
   auto evaluator = make_thread_evaluator(missions, o, opt.threads);
   Programmer prog(o, *evaluator);
+  prog.set_cancel(&stop);
   prog.run([&](const GenerationRecord& r) { tick(r.elapsed_s); });
+  if (prog.interrupted() || stop.load()) return {};  // the suite stops; nothing of this evolution is kept
   // The re-scoring of the finalists is inside the budget (Programmer::done);
   // the progress line keeps counting through it.
   const double evolved_s = prog.log().empty() ? 0.0 : prog.log().back().elapsed_s;
@@ -275,6 +278,7 @@ struct Job {
   std::shared_ptr<const CostModel> cost;
   PlanBudget budget;
   RunRecord rec;
+  bool done = false;  ///< false: skipped because the suite was interrupted
 };
 
 Job make_job(const PathPlanner* planner, std::shared_ptr<const CostModel> cost, const PlanBudget& budget,
@@ -287,8 +291,10 @@ Job make_job(const PathPlanner* planner, std::shared_ptr<const CostModel> cost, 
   return j;
 }
 
-/// Runs the jobs on `threads` threads (0: all cores), reporting progress.
-void run_jobs(std::vector<Job>& jobs, int threads, const std::function<void(long, long)>& tick) {
+/// Runs the jobs on `threads` threads (0: all cores), reporting progress. Once
+/// `stop` is set no job starts; the runs under way finish (Job::done).
+void run_jobs(std::vector<Job>& jobs, int threads, const std::atomic<bool>& stop,
+              const std::function<void(long, long)>& tick) {
   std::atomic<long> done{0};
   std::mutex mu;
   auto last = std::chrono::steady_clock::now();
@@ -297,6 +303,7 @@ void run_jobs(std::vector<Job>& jobs, int threads, const std::function<void(long
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
       Job& j = jobs[i];
+      if (stop.load(std::memory_order_relaxed)) return;
       const PlanOutcome o = j.planner->plan(j.cost, plan_run_seed(j.rec.seed), j.budget);
       RunRecord& r = j.rec;
       r.eval = o.eval;
@@ -306,6 +313,7 @@ void run_jobs(std::vector<Job>& jobs, int threads, const std::function<void(long
       r.evaluations = o.evaluations;
       r.generations = o.generations;
       r.status = to_string(o.status);
+      j.done = true;
       const long d = ++done;
       const std::lock_guard lock(mu);
       const auto now = std::chrono::steady_clock::now();
@@ -476,7 +484,7 @@ std::string slug(const std::string& s) {
 class SuiteRun {
  public:
   SuiteRun(std::string suite, const SuiteOptions& opt, EvolvedCache& cache)
-      : suite_(std::move(suite)), opt_(opt), cache_(cache) {
+      : suite_(std::move(suite)), opt_(opt), cache_(cache), stop_(opt.cancel != nullptr ? opt.cancel : &own_stop_) {
     t0_ = std::chrono::steady_clock::now();
     folder_ = (fs::path(opt_.output_dir) / suite_).string();
     // Unknown names and unreadable planner files fail before any work (and before the folder is made).
@@ -511,7 +519,25 @@ class SuiteRun {
     // The remaining work in run-equivalents: the evolutions left and the runs left.
     const double per_map = elapsed() / std::max(1e-9, static_cast<double>(maps_done_) + fraction_);
     if (maps_done_ + fraction_ > 0.05) p.left_s = per_map * (maps_total_ - maps_done_ - fraction_);
-    opt_.progress(p);
+    if (progress_error_) return;
+    try {
+      opt_.progress(p);
+    } catch (...) {
+      // A callback that throws (Python's KeyboardInterrupt) stops the suite like
+      // the cancel flag: the runs done are written, then the exception goes on.
+      progress_error_ = std::current_exception();
+      stop_->store(true);
+    }
+  }
+
+  /// After a phase: when the suite was asked to stop, writes runs.csv with
+  /// every run completed so far (nothing else: the report and figures would
+  /// show a part as the whole) and throws the callback's exception or Interrupted.
+  void stop_if_interrupted() {
+    if (!stop_->load()) return;
+    write_common();
+    if (progress_error_) std::rethrow_exception(progress_error_);
+    throw Interrupted(folder_, runs_.size());
   }
 
   std::vector<Row> rows(const Evolved& ep) const {
@@ -538,10 +564,11 @@ class SuiteRun {
       missions.push_back(make_cost_model(std::make_shared<const Mission>(sc, start, goal)));
     }
     Evolved e = evolve_on(missions, {sc->name, label}, opt_, uniform ? uniform_fields() : FixedFields{},
-                          derive_seed(opt_.seed, {0x45564F4CULL, tag, uniform ? 1ULL : 0ULL}), [&](double s) {
+                          derive_seed(opt_.seed, {0x45564F4CULL, tag, uniform ? 1ULL : 0ULL}), *stop_, [&](double s) {
                             fraction_ = (uniform ? 0.25 : 0.0) + 0.25 * std::min(1.0, s / opt_.evolve_budget_s);
                             report(label, phase, static_cast<long>(s), static_cast<long>(opt_.evolve_budget_s));
                           });
+    stop_if_interrupted();
     const std::string base = slug(label) + (uniform ? "-evolved-uniform" : "-evolved");
     save_planner_file(e.file, (fs::path(folder_) / (base + ".json")).string());
     add_file(base + ".json");
@@ -616,15 +643,17 @@ class SuiteRun {
           jobs.push_back(make_job(r.native.get(), cost, PlanBudget{}, base(r, "native", 0, k)));
           if (has_uniform) jobs.push_back(make_job(r.uniform.get(), cost, r.uniform_budget, base(r, "uniform", 0, k)));
         }
-      run_jobs(jobs, opt_.threads, [&](long a, long b) {
+      run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.5 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: native and uniform budgets", a, b);
       });
       std::vector<double> ep_wall;
       for (auto& j : jobs) {
+        if (!j.done) continue;
         if (j.rec.planner == "EP" && j.rec.mode == "native") ep_wall.push_back(j.rec.wall_s);
         runs_.push_back(j.rec);
       }
+      stop_if_interrupted();
       // Phase 2: equal time (EP's median wall time) and the anytime limits.
       const double t_equal = ep_wall.empty() ? 0.05 : stats::quartiles(ep_wall).median;
       equal_time_[d.label] = t_equal;
@@ -638,11 +667,13 @@ class SuiteRun {
           for (int k = 0; k < na; ++k)
             jobs.push_back(make_job(r.native.get(), cost, timed(lim), base(r, "anytime", lim, k)));
       }
-      run_jobs(jobs, opt_.threads, [&](long a, long b) {
+      run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.75 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: equal time and anytime", a, b);
       });
-      for (auto& j : jobs) runs_.push_back(j.rec);
+      for (auto& j : jobs)
+        if (j.done) runs_.push_back(j.rec);
+      stop_if_interrupted();
       add_ep_equal_time(d.label, t_equal);
       figures_for(*sc, d.label);
       ++maps_done_;
@@ -772,15 +803,17 @@ class SuiteRun {
         for (const Row& r : rs)
           jobs.push_back(make_job(r.native.get(), mcosts.back(), PlanBudget{}, base(r, "native", 0, k)));
       }
-      run_jobs(jobs, opt_.threads, [&](long a, long b) {
+      run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.25 + 0.5 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: random missions", a, b);
       });
       std::vector<double> ep_wall;
       for (auto& j : jobs) {
+        if (!j.done) continue;
         if (j.rec.planner == "EP") ep_wall.push_back(j.rec.wall_s);
         runs_.push_back(j.rec);
       }
+      stop_if_interrupted();
       // Equal time (a comparison counts only at equal budgets): every other row
       // on the same missions, given EP's median wall time through the
       // running-time ending criterion; EP's native runs stand in its row, as in run_maps.
@@ -792,11 +825,13 @@ class SuiteRun {
           for (int k = 0; k < opt_.runs; ++k)
             jobs.push_back(make_job(r.native.get(), mcosts[static_cast<std::size_t>(k)], timed(t_equal),
                                     base(r, "equal-time", t_equal, k)));
-      run_jobs(jobs, opt_.threads, [&](long a, long b) {
+      run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.75 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: equal time", a, b);
       });
-      for (auto& j : jobs) runs_.push_back(j.rec);
+      for (auto& j : jobs)
+        if (j.done) runs_.push_back(j.rec);
+      stop_if_interrupted();
       add_ep_equal_time(d.label, t_equal);
       for (const std::string mode : {"native", "equal-time"})
         mode_figures(d.label, mode, fmt::format("{}: fitness F over {} random missions", d.label, opt_.runs),
@@ -1049,6 +1084,9 @@ class SuiteRun {
   std::vector<std::string> files_, labels_, planner_names_;
   std::map<std::string, double> equal_time_;
   double maps_done_ = 0, maps_total_ = 1, fraction_ = 0;
+  std::atomic<bool> own_stop_{false};
+  std::atomic<bool>* stop_;  ///< SuiteOptions::cancel, or own_stop_ when none is given
+  std::exception_ptr progress_error_;
 };
 
 }  // namespace

@@ -77,4 +77,21 @@ wait "$pid"
 rc=$?
 pid=""
 check "two signals: exit 130 ($rc)" '[ $rc -eq 130 ]'
+
+# bench: SIGINT during the first map's runs ends with 130 and keeps the
+# completed runs in runs.csv (and writes no report that would show a part as the whole).
+"$ep" bench terrain --quick --runs 40 --anytime-runs 1 --budget 1 --planner ga --threads 1 --output "$tmp/b" \
+  >"$tmp/bench.out" 2>"$tmp/bench.err" &
+pid=$!
+while kill -0 "$pid" 2>/dev/null && ! grep -q "runs: native" "$tmp/bench.err"; do sleep 0.05; done
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+pid=""
+rows=$(($(wc -l <"$tmp/b/terrain/runs.csv" 2>/dev/null || echo 1) - 1))
+check "bench SIGINT: exit 130 ($rc)" '[ $rc -eq 130 ]'
+check "bench SIGINT: runs.csv keeps the completed runs ($rows)" '[ "$rows" -ge 1 ] && [ "$rows" -lt 160 ]'
+check "bench SIGINT: no report.md" '[ ! -e "$tmp/b/terrain/report.md" ]'
+check "bench SIGINT: the message says so" 'grep -q "interrupted: $rows completed runs written to .*terrain/runs.csv by SIGINT" "$tmp/bench.err"'
+check "bench SIGINT: the evolved planners are kept" 'ls "$tmp"/b/terrain/*-evolved.json >/dev/null 2>&1'
 exit $fail

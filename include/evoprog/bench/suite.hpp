@@ -2,11 +2,15 @@
 // The paper's four experiment groups (section V, ../shared/spec/experiments.md)
 // as benchmark suites at equal budgets (docs/bench.md): which scenarios, which
 // planners, which budgets, every run recorded, and one report per suite.
+#include <fmt/format.h>
+
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "evoprog/core/error.hpp"
 #include "evoprog/evaluation/evaluation.hpp"
 
 namespace evoprog::bench {
@@ -38,6 +42,28 @@ struct SuiteOptions {
   bool view = false;        ///< also write a 3-D view (view-MAP.html, docs/view.md) beside each map's paths
   int evolve_missions = 1;  ///< missions suite: EP evolves on the map's own mission and K-1 random ones
   std::function<void(const Progress&)> progress;  ///< called under a lock, at most twice a second
+  /// Once set (by a signal handler, another thread, or the suite itself when
+  /// `progress` throws), the suite starts no more runs or evolutions: the runs
+  /// under way finish, runs.csv is written with every completed run, and
+  /// run_suites throws Interrupted (or the callback's exception). nullptr: the
+  /// suite watches only its callback.
+  std::atomic<bool>* cancel = nullptr;
+};
+
+/// Thrown by run_suites when SuiteOptions::cancel stopped a suite; its runs.csv
+/// holds the runs completed before it stopped (the suites before it are whole).
+class Interrupted : public Error {
+ public:
+  Interrupted(std::string folder, std::size_t runs)
+      : Error(fmt::format("interrupted: {} completed runs written to {}/runs.csv", runs, folder)),
+        folder_(std::move(folder)),
+        runs_(runs) {}
+  const std::string& folder() const { return folder_; }
+  std::size_t runs() const { return runs_; }
+
+ private:
+  std::string folder_;
+  std::size_t runs_;
 };
 
 /// The folder holding the paper's maps (paper/) when SuiteOptions::data_dir
