@@ -14,13 +14,15 @@ namespace evoprog::cli {
 void add_bench_spso(CLI::App& bench) {
   struct Args {
     SpsoBenchOptions o;
-    std::string scenario = "data/spso/scenario-1.json";
+    std::string scenario;  // "": scenario 1 in the data folder
     bool quick = false, no_pagmo = false, no_evolve = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
   auto* sub = bench.add_subcommand(
       "spso", "SPSO scenario 1 (Phung & Ha 2021): named planners, EP's evolved planner and the pagmo2 peers");
-  sub->add_option("--scenario", a->scenario, "The SPSO scenario file")->capture_default_str();
+  sub->add_option("--scenario", a->scenario,
+                  "The SPSO scenario file (default: spso/scenario-1.json in the data folder, $EVOPROG_DATA or the "
+                  "repository's data/)");
   sub->add_option("--runs", a->o.runs, "Seeds per planner")->capture_default_str();
   sub->add_option("--seed", a->o.seed, "First seed")->capture_default_str();
   sub->add_option("--budget", a->o.evolve_budget_s, "Wall-time budget of EP's evolution, seconds")
@@ -36,7 +38,7 @@ void add_bench_spso(CLI::App& bench) {
   sub->add_flag("-q,--quiet", a->quiet, "Print only the summary");
   sub->callback([a, sub] {
     try {
-      check_output_folder(a->o.output_dir + "/report.md", "--output");
+      make_output_folder(a->o.output_dir, "--output");
       SpsoBenchOptions o = a->o;
       o.scenario = a->scenario;
       o.pagmo = !a->no_pagmo;
@@ -49,10 +51,11 @@ void add_bench_spso(CLI::App& bench) {
         o.evolve_budget_s = sub->count("--budget") ? o.evolve_budget_s : 5;
       }
       o.command = fmt::format(
-          "evoprog bench spso --scenario {} --runs {} --seed {} --evaluations {} --budget {} "
+          "evoprog bench spso{} --runs {} --seed {} --evaluations {} --budget {} "
           "--expected-time {} --threads {} --output {}{}{}{}",
-          o.scenario, o.runs, o.seed, o.evaluations, o.evolve_budget_s, o.expected_time_s, o.threads, o.output_dir,
-          a->quick ? " --quick" : "", a->no_pagmo ? " --no-pagmo" : "", a->no_evolve ? " --no-evolve" : "");
+          o.scenario.empty() ? "" : " --scenario " + o.scenario, o.runs, o.seed, o.evaluations, o.evolve_budget_s,
+          o.expected_time_s, o.threads, o.output_dir, a->quick ? " --quick" : "", a->no_pagmo ? " --no-pagmo" : "",
+          a->no_evolve ? " --no-evolve" : "");
       const bool quiet = a->quiet;
       const SpsoBenchResult r = run_spso_bench(o, [quiet](const std::string& m) {
         if (!quiet) {

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "evoprog/api/plan.hpp"
+#include "evoprog/bench/suite.hpp"
 #include "evoprog/core/error.hpp"
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/spso_cost.hpp"
@@ -75,10 +76,11 @@ SpsoBenchResult run_spso_bench(const SpsoBenchOptions& opt, const std::function<
   };
   if (opt.runs < 1) throw ConfigError(fmt::format("--runs {}: at least one run per planner", opt.runs));
   if (opt.evaluations < 1) throw ConfigError(fmt::format("evaluations {}: must be positive", opt.evaluations));
-  const auto scenario = std::make_shared<const Scenario>(load_scenario(opt.scenario));
+  const std::string file = opt.scenario.empty() ? bench::default_data_dir() + "/spso/scenario-1.json" : opt.scenario;
+  const auto scenario = std::make_shared<const Scenario>(load_scenario(file));
   if (!scenario->spso)
     throw InputError(
-        fmt::format("{}: cost_model: the SPSO bench needs \"cost_model\": {{\"kind\": \"spso\", ...}}", opt.scenario));
+        fmt::format("{}: cost_model: the SPSO bench needs \"cost_model\": {{\"kind\": \"spso\", ...}}", file));
   const auto cost = make_cost_model(std::make_shared<const Mission>(scenario));
   const int threads = std::max(1, opt.threads);
 
@@ -215,7 +217,7 @@ SpsoBenchResult run_spso_bench(const SpsoBenchOptions& opt, const std::function<
   md << "# SPSO benchmark, scenario 1\n\n";
   md << fmt::format("- command: `{}`\n", opt.command.empty() ? "(library call)" : opt.command);
   md << fmt::format("- evoprog {}; machine: {}; worker threads: {}\n", EVOPROG_VERSION, machine(), threads);
-  md << fmt::format("- scenario: `{}`; cost 5·J1 + J2 + 10·J3 + J4 (docs/spso.md)\n", opt.scenario);
+  md << fmt::format("- scenario: `{}`; cost 5·J1 + J2 + 10·J3 + J4 (docs/spso.md)\n", file);
   md << fmt::format("- budget: {} evaluations per run; seeds {}..{} ({} runs per planner)\n", opt.evaluations, opt.seed,
                     opt.seed + opt.runs - 1, opt.runs);
   if (opt.evolve)

@@ -46,6 +46,10 @@ for p in planners:
     assert f"| {p} |" in report, f"report.md lacks {p}"
 PY
 fi
-check_fails "missing folder" "$ep bench spso --quick --output $tmp/nope/deeper" "does not exist"
+# --output is created with its parents, as by the other suites; a file in the way fails.
+check "new folder" "$ep bench spso --quick --runs 1 --evaluations 500 --budget 1 --no-pagmo --no-evolve --output $tmp/new/deeper --quiet"
+[ -s "$tmp/new/deeper/report.md" ] || { echo "FAIL new folder: no report.md"; fail=1; }
+touch "$tmp/afile"
+check_fails "a file in the way" "$ep bench spso --quick --output $tmp/afile/x" "cannot create the folder"
 check_fails "not an SPSO scenario" "$ep bench spso --quick --scenario $root/data/paper/random-1.json --output $tmp/out1" "cost_model"
 exit $fail

@@ -15,7 +15,7 @@ namespace evoprog {
 
 /// The settings of one SPSO bench.
 struct SpsoBenchOptions {
-  std::string scenario;  ///< the scenario file (data/spso/scenario-1.json)
+  std::string scenario;  ///< the scenario file ("": spso/scenario-1.json in bench::default_data_dir())
   /// Named planners (registry names); every registered pagmo-* peer is added when `pagmo` is set.
   std::vector<std::string> planners{"ga", "cipso", "jade", "cipde", "mwps", "hsgwo", "hhpso"};
   bool pagmo = true;
