@@ -21,7 +21,7 @@ struct BenchArgs {
   std::string budget = "60s", output = "bench-results", data;
   std::uint64_t seed = 1;
   std::vector<std::string> planners;
-  bool quick = false, quiet = false, view = false;
+  bool quick = false, quiet = false, view = false, resume = false;
 };
 
 std::string minutes(double s) {
@@ -44,6 +44,7 @@ int run_bench(const std::string& suite, const BenchArgs& a, const std::string& c
   o.command = command;
   o.view = a.view;
   o.evolve_missions = a.evolve_missions;
+  o.resume = a.resume;
   const bool tty = isatty(fileno(stderr)) != 0;
   std::size_t width = 0;
   if (!a.quiet)
@@ -68,7 +69,7 @@ int run_bench(const std::string& suite, const BenchArgs& a, const std::string& c
     results = bench::run_suites(suite, o);
   } catch (const bench::Interrupted& e) {
     if (tty && width > 0) fmt::print(stderr, "\n");
-    fmt::print(stderr, "evoprog: {} by {}{}\n", e.what(), guard.signal_name(),
+    fmt::print(stderr, "evoprog: {} by {}{}; --resume continues it\n", e.what(), guard.signal_name(),
                suite == "all" ? "; the suites before it are whole" : "");
     return 128 + guard.signal();
   }
@@ -123,6 +124,9 @@ BenchCommand add_bench(CLI::App& app) {
                   maps_suite ? "Also write a 3-D view (view-MAP.html) of each map's paths beside its map"
                              : "Also write a 3-D view (view-MAP.html) of each map's paths on its first mission");
     sub->add_flag("-q,--quiet", a.quiet, "No progress line");
+    sub->add_flag("--resume", a.resume,
+                  "Continue an interrupted run in the same --output: keep its runs.csv and evolved planners, run "
+                  "what is missing (same --seed and --budget)");
     if (name == "missions" || name == "all")
       sub->add_option("--evolve-missions", a.evolve_missions,
                       "missions suite: EP evolves each map's planner on its own mission and K-1 random ones (seeds "

@@ -599,7 +599,8 @@ struct SuiteStopped : std::runtime_error {
 
 py::list bench_py(const std::string& suite, int runs, int anytime_runs, double budget_s, std::uint64_t seed,
                   int threads, const py::handle& output, const std::vector<std::string>& planners,
-                  const py::handle& data, bool quick, bool view, int evolve_missions, const py::object& progress) {
+                  const py::handle& data, bool quick, bool view, int evolve_missions, bool resume,
+                  const py::object& progress) {
   // As `evoprog bench` (apps/evoprog/bench.cpp): --quick sets the small sizes
   // that the other arguments do not give.
   bench::SuiteOptions o;
@@ -612,6 +613,7 @@ py::list bench_py(const std::string& suite, int runs, int anytime_runs, double b
   if (!(budget_s >= 0) || !std::isfinite(budget_s))
     throw ConfigError(fmt::format("budget_s {}: must be 0 (the default) or more", budget_s));
   o.seed = seed, o.threads = threads, o.view = view, o.evolve_missions = evolve_missions, o.planners = planners;
+  o.resume = resume;
   o.output_dir = fspath(output);
   if (!data.is_none()) o.data_dir = fspath(data);
   o.command = fmt::format("evoprog.bench(\"{}\", ...) from Python", suite);
@@ -921,13 +923,15 @@ PYBIND11_MODULE(evoprog, m) {
   m.def("bench", &bench_py, py::arg("suite"), py::kw_only(), py::arg("runs") = 0, py::arg("anytime_runs") = 0,
         py::arg("budget_s") = 0.0, py::arg("seed") = 1, py::arg("threads") = 0, py::arg("output") = "bench-results",
         py::arg("planners") = std::vector<std::string>{}, py::arg("data") = py::none(), py::arg("quick") = false,
-        py::arg("view") = false, py::arg("evolve_missions") = 1, py::arg("progress") = py::none(),
+        py::arg("view") = false, py::arg("evolve_missions") = 1, py::arg("resume") = false,
+        py::arg("progress") = py::none(),
         "The paper's experiments at equal budgets (as `evoprog bench SUITE`; docs/bench.md): suite is density, "
         "terrain, missions, comparison or all; writes report.md, runs.csv, the figures and EP's planner files into "
         "output/SUITE/. runs (100), anytime_runs (= runs) and budget_s (EP's evolution per map, 60) take their "
         "defaults at 0, or quick's small sizes; planners: registry names or planner files (EP is always in); data: "
         "the folder holding paper/ ($EVOPROG_DATA or the repository's data/). progress(dict) is called at most "
-        "twice a second; an exception it raises, or Ctrl-C, stops the suite and is raised. Returns a list of "
+        "twice a second; an exception it raises, or Ctrl-C, stops the suite and is raised (runs.csv keeps the runs "
+        "done); resume=True continues such a suite in the same output. Returns a list of "
         "{suite, folder, files, runs}, runs a list of dicts (the rows of runs.csv, in part).");
 
   m.def("keep_freed_memory", &keep_freed_memory,

@@ -377,6 +377,13 @@ def test_a_stopped_bench_keeps_the_runs_it_completed(tmp_path):
     assert len({r["scenario"] for r in rows}) == 1 and {r["mode"] for r in rows} <= {"native", "uniform"}
     assert all(r["fitness"] for r in rows)
     assert not (folder / "report.md").exists()
+    # resume=True takes the kept runs as they are and runs the rest.
+    out = evoprog.bench("terrain", quick=True, runs=8, anytime_runs=1, budget_s=0.5, planners=["ga"], threads=1,
+                        output=tmp_path, resume=True)
+    assert len(out[0]["runs"]) == 4 * 2 * (8 + 8 + 8 + 6) and (folder / "report.md").exists()
+    kept = {(r["scenario"], r["planner"], r["mode"], int(r["run"])): float(r["fitness"]) for r in rows}
+    whole = {(r["scenario"], r["planner"], r["mode"], r["run"]): r["fitness"] for r in out[0]["runs"]}
+    assert all(abs(whole[k] - f) <= 1e-8 * max(1.0, abs(f)) for k, f in kept.items())
 
 
 def test_decode_and_explain():

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -292,10 +293,12 @@ Job make_job(const PathPlanner* planner, std::shared_ptr<const CostModel> cost, 
 }
 
 /// Runs the jobs on `threads` threads (0: all cores), reporting progress. Once
-/// `stop` is set no job starts; the runs under way finish (Job::done).
+/// `stop` is set no job starts; the runs under way finish (Job::done). Jobs
+/// already done (taken from a resumed runs.csv) are skipped.
 void run_jobs(std::vector<Job>& jobs, int threads, const std::atomic<bool>& stop,
               const std::function<void(long, long)>& tick) {
-  std::atomic<long> done{0};
+  std::atomic<long> done{
+      static_cast<long>(std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.done; }))};
   std::mutex mu;
   auto last = std::chrono::steady_clock::now();
   const long total = static_cast<long>(jobs.size());
@@ -303,7 +306,7 @@ void run_jobs(std::vector<Job>& jobs, int threads, const std::atomic<bool>& stop
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
       Job& j = jobs[i];
-      if (stop.load(std::memory_order_relaxed)) return;
+      if (j.done || stop.load(std::memory_order_relaxed)) return;
       const PlanOutcome o = j.planner->plan(j.cost, plan_run_seed(j.rec.seed), j.budget);
       RunRecord& r = j.rec;
       r.eval = o.eval;
@@ -493,6 +496,12 @@ class SuiteRun {
     } else {
       for (const auto& n : opt_.planners) rows_.push_back(planner_row(n));
     }
+    if (opt_.resume && fs::exists(fs::path(folder_) / "runs.csv"))
+      for (RunRecord& r : read_runs_csv((fs::path(folder_) / "runs.csv").string())) {
+        if (r.suite != suite_) continue;
+        const std::string k = run_key(r);
+        resumed_.emplace(k, std::move(r));
+      }
     fs::create_directories(folder_);
   }
 
@@ -557,19 +566,26 @@ class SuiteRun {
     const auto key =
         sc->name + (uniform ? "/uniform" : "") + (k_missions > 1 ? fmt::format("/{} missions", k_missions) : "");
     if (auto it = evolved_cache().find(key); it != evolved_cache().end()) return it->second;
+    const std::string base = slug(label) + (uniform ? "-evolved-uniform" : "-evolved");
+    const std::uint64_t seed = derive_seed(opt_.seed, {0x45564F4CULL, tag, uniform ? 1ULL : 0ULL});
+    if (opt_.resume) {
+      if (auto e = resumed_evolution(base, seed)) {
+        evolved_cache()[key] = *e;
+        return *e;
+      }
+    }
     std::vector<std::shared_ptr<const CostModel>> missions{cost};
     for (int k = 1; k < k_missions; ++k) {
       const auto [start, goal] =
           random_start_goal(*sc, derive_seed(opt_.seed, {0x45564D49ULL, tag, static_cast<std::uint64_t>(k)}));
       missions.push_back(make_cost_model(std::make_shared<const Mission>(sc, start, goal)));
     }
-    Evolved e = evolve_on(missions, {sc->name, label}, opt_, uniform ? uniform_fields() : FixedFields{},
-                          derive_seed(opt_.seed, {0x45564F4CULL, tag, uniform ? 1ULL : 0ULL}), *stop_, [&](double s) {
+    Evolved e = evolve_on(missions, {sc->name, label}, opt_, uniform ? uniform_fields() : FixedFields{}, seed, *stop_,
+                          [&](double s) {
                             fraction_ = (uniform ? 0.25 : 0.0) + 0.25 * std::min(1.0, s / opt_.evolve_budget_s);
                             report(label, phase, static_cast<long>(s), static_cast<long>(opt_.evolve_budget_s));
                           });
     stop_if_interrupted();
-    const std::string base = slug(label) + (uniform ? "-evolved-uniform" : "-evolved");
     save_planner_file(e.file, (fs::path(folder_) / (base + ".json")).string());
     add_file(base + ".json");
     if (!e.log.empty()) {
@@ -584,6 +600,51 @@ class SuiteRun {
   }
 
   std::map<std::string, Evolved>& evolved_cache() const { return cache_; }
+
+  /// --resume: the evolution of a planner file this suite wrote before it was
+  /// interrupted (its convergence log is not kept; its figure stays); nullopt
+  /// when there is none. A file of other settings is refused.
+  std::optional<Evolved> resumed_evolution(const std::string& base, std::uint64_t seed) {
+    const fs::path file = fs::path(folder_) / (base + ".json");
+    if (!fs::exists(file)) return std::nullopt;
+    const PlannerFile pf = load_planner_file(file.string());
+    if (pf.master_seed != seed || pf.options.budget_s != opt_.evolve_budget_s)
+      throw ConfigError(
+          fmt::format("{}: written with other settings (seed {}, budget {:g} s; this suite: seed {}, "
+                      "budget {:g} s): resume with the same --seed and --budget, or use a new --output",
+                      file.string(), pf.master_seed, pf.options.budget_s, seed, opt_.evolve_budget_s));
+    Evolved e;
+    e.genome = pf.genome;
+    e.opt = pf.options;
+    e.opt.onboard = pf.onboard;
+    e.file = pf;
+    add_file(base + ".json");
+    if (fs::exists(fs::path(folder_) / (base + "-convergence.svg"))) add_file(base + "-convergence.svg");
+    return e;
+  }
+
+  /// --resume: marks done the jobs whose run is in the resumed runs.csv (same
+  /// scenario, planner, mode, anytime limit and run), with its record.
+  void take_resumed(std::vector<Job>& jobs) const {
+    for (Job& j : jobs) {
+      const auto it = resumed_.find(run_key(j.rec));
+      if (it == resumed_.end()) continue;
+      if (it->second.seed != j.rec.seed)
+        throw ConfigError(fmt::format(
+            "{}/runs.csv: run {} of {} ({}) on {} has seed {}, this suite's is {}: written with other settings; "
+            "resume with the same --seed, or use a new --output",
+            folder_, j.rec.run, j.rec.planner, j.rec.mode, j.rec.scenario, it->second.seed, j.rec.seed));
+      j.rec = it->second;
+      j.done = true;
+    }
+  }
+
+  /// A run's identity in runs.csv. Equal-time limits derive from measured
+  /// times, so they are not part of it; anytime limits are the fixed ladder.
+  static std::string run_key(const RunRecord& r) {
+    return fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}", r.scenario, r.planner, r.mode,
+                       r.mode == "anytime" ? fmt::format("{:g}", r.limit_s) : std::string(), r.run);
+  }
 
   /// The record of run `run` of row `r` on map `label` (scenario tag `tag`,
   /// which the run's seed derives from), flying mission `m`.
@@ -643,6 +704,7 @@ class SuiteRun {
           jobs.push_back(make_job(r.native.get(), cost, PlanBudget{}, base(r, "native", 0, k)));
           if (has_uniform) jobs.push_back(make_job(r.uniform.get(), cost, r.uniform_budget, base(r, "uniform", 0, k)));
         }
+      take_resumed(jobs);
       run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.5 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: native and uniform budgets", a, b);
@@ -667,6 +729,7 @@ class SuiteRun {
           for (int k = 0; k < na; ++k)
             jobs.push_back(make_job(r.native.get(), cost, timed(lim), base(r, "anytime", lim, k)));
       }
+      take_resumed(jobs);
       run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.75 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: equal time and anytime", a, b);
@@ -803,6 +866,7 @@ class SuiteRun {
         for (const Row& r : rs)
           jobs.push_back(make_job(r.native.get(), mcosts.back(), PlanBudget{}, base(r, "native", 0, k)));
       }
+      take_resumed(jobs);
       run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.25 + 0.5 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: random missions", a, b);
@@ -825,6 +889,7 @@ class SuiteRun {
           for (int k = 0; k < opt_.runs; ++k)
             jobs.push_back(make_job(r.native.get(), mcosts[static_cast<std::size_t>(k)], timed(t_equal),
                                     base(r, "equal-time", t_equal, k)));
+      take_resumed(jobs);
       run_jobs(jobs, opt_.threads, *stop_, [&](long a, long b) {
         fraction_ = 0.75 + 0.25 * static_cast<double>(a) / static_cast<double>(b);
         report(d.label, "runs: equal time", a, b);
@@ -1087,7 +1152,19 @@ class SuiteRun {
   std::atomic<bool> own_stop_{false};
   std::atomic<bool>* stop_;  ///< SuiteOptions::cancel, or own_stop_ when none is given
   std::exception_ptr progress_error_;
+  std::map<std::string, RunRecord> resumed_;  ///< --resume: the runs of the earlier runs.csv, by run_key
 };
+
+}  // namespace
+
+namespace {
+
+/// A CSV field's text inside its quotes: each quote doubled.
+std::string quoted(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out;
+}
 
 }  // namespace
 
@@ -1102,12 +1179,102 @@ std::string runs_csv(const std::vector<RunRecord>& runs) {
     s += fmt::format(
         "{},\"{}\",{},{},{:g},{},{},{:g},{:g},{:g},{:g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
         "{:.9g},{:g},{:g},{},{},{},{:.6g},{:.6g},{},{},{}\n",
-        r.suite, r.scenario, r.planner, r.mode, r.limit_s, r.run, r.seed, r.start_x, r.start_y, r.goal_x, r.goal_y,
-        r.eval.fitness, f.length, f.altitude, f.radar, f.missile, f.turning, g.climb, g.glide, g.min_height, g.no_fly,
-        g.range, r.eval.no_fly_segments, r.eval.success ? 1 : 0, r.strict_success ? 1 : 0, r.wall_s, r.model_s,
-        r.evaluations, r.generations, r.status);
+        r.suite, quoted(r.scenario), r.planner, r.mode, r.limit_s, r.run, r.seed, r.start_x, r.start_y, r.goal_x,
+        r.goal_y, r.eval.fitness, f.length, f.altitude, f.radar, f.missile, f.turning, g.climb, g.glide, g.min_height,
+        g.no_fly, g.range, r.eval.no_fly_segments, r.eval.success ? 1 : 0, r.strict_success ? 1 : 0, r.wall_s,
+        r.model_s, r.evaluations, r.generations, r.status);
   }
   return s;
+}
+
+namespace {
+
+/// The fields of one CSV line; a field may be quoted ("..."), "" inside quotes is a quote.
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        out.back() += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        out.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else if (c != '\r') {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<RunRecord> read_runs_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the runs file", path));
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(fmt::format("{}: empty, expected the header of runs.csv", path));
+  const std::vector<std::string> header = csv_fields(line);
+  const std::vector<std::string> want = csv_fields(runs_csv({}).substr(0, runs_csv({}).find('\n')));
+  if (header != want) throw InputError(fmt::format("{}: line 1: not the header of a runs.csv of this version", path));
+  std::vector<RunRecord> out;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = csv_fields(line);
+    if (f.size() != want.size())
+      throw InputError(fmt::format("{}: line {}: {} fields, expected {}", path, n, f.size(), want.size()));
+    std::size_t k = 0;
+    const auto num = [&]() {
+      const std::string& t = f[k];
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(t, &used);
+        if (used != t.size()) throw std::invalid_argument(t);
+        ++k;
+        return v;
+      } catch (const std::exception&) {
+        throw InputError(fmt::format("{}: line {}: {}: not a number: '{}'", path, n, want[k], t));
+      }
+    };
+    const auto integer = [&]() {
+      const std::string& t = f[k];
+      try {
+        std::size_t used = 0;
+        const unsigned long long v = std::stoull(t, &used);
+        if (used != t.size()) throw std::invalid_argument(t);
+        ++k;
+        return v;
+      } catch (const std::exception&) {
+        throw InputError(fmt::format("{}: line {}: {}: not a whole number: '{}'", path, n, want[k], t));
+      }
+    };
+    RunRecord r;
+    r.suite = f[k++], r.scenario = f[k++], r.planner = f[k++], r.mode = f[k++];
+    r.limit_s = num();
+    r.run = static_cast<int>(integer());
+    r.seed = integer();
+    r.start_x = num(), r.start_y = num(), r.goal_x = num(), r.goal_y = num();
+    auto& fo = r.eval.f;
+    auto& g = r.eval.g;
+    r.eval.fitness = num();
+    fo.length = num(), fo.altitude = num(), fo.radar = num(), fo.missile = num(), fo.turning = num();
+    g.climb = num(), g.glide = num(), g.min_height = num(), g.no_fly = num(), g.range = num();
+    r.eval.no_fly_segments = static_cast<int>(integer());
+    r.eval.success = integer() != 0;
+    r.strict_success = integer() != 0;
+    r.wall_s = num(), r.model_s = num();
+    r.evaluations = static_cast<long>(integer());
+    r.generations = static_cast<int>(integer());
+    r.status = f[k++];
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::vector<SuiteResult> run_suites(const std::string& suite, const SuiteOptions& opt) {
@@ -1125,6 +1292,8 @@ std::vector<SuiteResult> run_suites(const std::string& suite, const SuiteOptions
     throw ConfigError(
         fmt::format("bench --evolve-missions {}: at least 1 (the map's own mission)", opt.evolve_missions));
   if (opt.output_dir.empty()) throw ConfigError("bench: give --output DIR");
+  if (opt.resume && !fs::is_directory(opt.output_dir))
+    throw InputError(fmt::format("bench --resume: --output {}: no such folder (nothing to resume)", opt.output_dir));
   for (double l : opt.anytime_s)
     if (!(l > 0)) throw ConfigError(fmt::format("bench: anytime limit {:g} s must be positive", l));
   EvolvedCache cache;

@@ -80,8 +80,8 @@ check "two signals: exit 130 ($rc)" '[ $rc -eq 130 ]'
 
 # bench: SIGINT during the first map's runs ends with 130 and keeps the
 # completed runs in runs.csv (and writes no report that would show a part as the whole).
-"$ep" bench terrain --quick --runs 40 --anytime-runs 1 --budget 1 --planner ga --threads 1 --output "$tmp/b" \
-  >"$tmp/bench.out" 2>"$tmp/bench.err" &
+bench_args="bench terrain --quick --runs 20 --anytime-runs 1 --budget 1 --planner ga --threads 1 --output $tmp/b"
+"$ep" $bench_args >"$tmp/bench.out" 2>"$tmp/bench.err" &
 pid=$!
 while kill -0 "$pid" 2>/dev/null && ! grep -q "runs: native" "$tmp/bench.err"; do sleep 0.05; done
 kill -INT "$pid"
@@ -90,8 +90,26 @@ rc=$?
 pid=""
 rows=$(($(wc -l <"$tmp/b/terrain/runs.csv" 2>/dev/null || echo 1) - 1))
 check "bench SIGINT: exit 130 ($rc)" '[ $rc -eq 130 ]'
-check "bench SIGINT: runs.csv keeps the completed runs ($rows)" '[ "$rows" -ge 1 ] && [ "$rows" -lt 160 ]'
+check "bench SIGINT: runs.csv keeps the completed runs ($rows)" '[ "$rows" -ge 1 ] && [ "$rows" -lt 80 ]'
 check "bench SIGINT: no report.md" '[ ! -e "$tmp/b/terrain/report.md" ]'
 check "bench SIGINT: the message says so" 'grep -q "interrupted: $rows completed runs written to .*terrain/runs.csv by SIGINT" "$tmp/bench.err"'
 check "bench SIGINT: the evolved planners are kept" 'ls "$tmp"/b/terrain/*-evolved.json >/dev/null 2>&1'
+
+# --resume: the kept runs and planners are taken as they are, the rest runs,
+# and the report covers the whole: 4 maps x 2 planners x (20 + 20 + 20 + 6 anytime).
+cp "$tmp/b/terrain/runs.csv" "$tmp/kept.csv"
+cp "$tmp"/b/terrain/basic-scenario-evolved.json "$tmp/kept.json"
+"$ep" $bench_args --resume -q >"$tmp/resume.out" 2>&1
+rc=$?
+check "bench --resume: exit 0 ($rc)" '[ $rc -eq 0 ]'
+check "bench --resume: the whole suite ($(($(wc -l <"$tmp/b/terrain/runs.csv") - 1)) runs)" \
+  '[ "$(wc -l <"$tmp/b/terrain/runs.csv")" -eq $((4 * 2 * 66 + 1)) ]'
+check "bench --resume: the kept runs are there as they were" \
+  '[ "$(grep -c -x -F -f "$tmp/kept.csv" "$tmp/b/terrain/runs.csv")" -eq "$(wc -l <"$tmp/kept.csv")" ]'
+check "bench --resume: the kept planner is not evolved again" 'cmp -s "$tmp/kept.json" "$tmp/b/terrain/basic-scenario-evolved.json"'
+check "bench --resume: report.md" '[ -s "$tmp/b/terrain/report.md" ]'
+"$ep" bench terrain --quick --runs 20 --anytime-runs 1 --budget 1 --planner ga --threads 1 --seed 9 \
+  --output "$tmp/b" --resume -q >"$tmp/other.out" 2>&1
+rc=$?
+check "bench --resume with another seed: refused (exit $rc)" '[ $rc -ne 0 ] && grep -q "written with other settings" "$tmp/other.out"'
 exit $fail

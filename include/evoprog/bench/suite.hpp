@@ -48,6 +48,11 @@ struct SuiteOptions {
   /// run_suites throws Interrupted (or the callback's exception). nullptr: the
   /// suite watches only its callback.
   std::atomic<bool>* cancel = nullptr;
+  /// Continue an interrupted suite in the same output_dir: the runs of its
+  /// runs.csv and its evolved planner files are taken as they are (checked to
+  /// be of the same seeds and budget), only what is missing runs; the reports
+  /// are then written over the whole.
+  bool resume = false;
 };
 
 /// Thrown by run_suites when SuiteOptions::cancel stopped a suite; its runs.csv
@@ -106,5 +111,8 @@ std::vector<SuiteResult> run_suites(const std::string& suite, const SuiteOptions
 
 /// runs.csv: a header, then one line per run.
 std::string runs_csv(const std::vector<RunRecord>& runs);
+/// Reads a runs.csv written by runs_csv (figures as written: 9 significant
+/// digits, times 6); InputError naming the file, line and field otherwise.
+std::vector<RunRecord> read_runs_csv(const std::string& path);
 
 }  // namespace evoprog::bench
