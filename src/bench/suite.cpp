@@ -279,7 +279,7 @@ struct Job {
   std::shared_ptr<const CostModel> cost;
   PlanBudget budget;
   RunRecord rec;
-  bool done = false;  ///< false: skipped because the suite was interrupted
+  bool done = false;  ///< run, or taken from a resumed runs.csv; false: not run (the suite was interrupted)
 };
 
 Job make_job(const PathPlanner* planner, std::shared_ptr<const CostModel> cost, const PlanBudget& budget,
