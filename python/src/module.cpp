@@ -623,7 +623,6 @@ py::list bench_py(const std::string& suite, int runs, int anytime_runs, double b
   std::optional<py::error_already_set> stopped;
   o.progress = [&](const bench::Progress& p) {
     py::gil_scoped_acquire gil;
-    if (stopped) throw SuiteStopped();
     try {
       if (std::this_thread::get_id() == caller && PyErr_CheckSignals() != 0) throw py::error_already_set();
       if (!progress.is_none()) {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -20,6 +21,7 @@
 #include <optional>
 #include <set>
 #include <thread>
+#include <type_traits>
 
 #include "evoprog/api/plan.hpp"
 #include "evoprog/bench/charts.hpp"
@@ -1221,7 +1223,8 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw InputError(fmt::format("{}: empty, expected the header of runs.csv", path));
   const std::vector<std::string> header = csv_fields(line);
-  const std::vector<std::string> want = csv_fields(runs_csv({}).substr(0, runs_csv({}).find('\n')));
+  const std::string header_line = runs_csv({});
+  const std::vector<std::string> want = csv_fields(header_line.substr(0, header_line.find('\n')));
   if (header != want) throw InputError(fmt::format("{}: line 1: not the header of a runs.csv of this version", path));
   std::vector<RunRecord> out;
   for (int n = 2; std::getline(in, line); ++n) {
@@ -1230,30 +1233,18 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
     if (f.size() != want.size())
       throw InputError(fmt::format("{}: line {}: {} fields, expected {}", path, n, f.size(), want.size()));
     std::size_t k = 0;
-    const auto num = [&]() {
+    // The next field as a T (a double, or a whole number: no sign, no fraction).
+    const auto next = [&]<typename T>(T v) {
       const std::string& t = f[k];
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(t, &used);
-        if (used != t.size()) throw std::invalid_argument(t);
-        ++k;
-        return v;
-      } catch (const std::exception&) {
-        throw InputError(fmt::format("{}: line {}: {}: not a number: '{}'", path, n, want[k], t));
-      }
+      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (ec != std::errc() || end != t.data() + t.size() || t.empty())
+        throw InputError(fmt::format("{}: line {}: {}: not {}: '{}'", path, n, want[k],
+                                     std::is_floating_point_v<T> ? "a number" : "a whole number", t));
+      ++k;
+      return v;
     };
-    const auto integer = [&]() {
-      const std::string& t = f[k];
-      try {
-        std::size_t used = 0;
-        const unsigned long long v = std::stoull(t, &used);
-        if (used != t.size()) throw std::invalid_argument(t);
-        ++k;
-        return v;
-      } catch (const std::exception&) {
-        throw InputError(fmt::format("{}: line {}: {}: not a whole number: '{}'", path, n, want[k], t));
-      }
-    };
+    const auto num = [&] { return next(0.0); };
+    const auto integer = [&] { return next(0ULL); };
     RunRecord r;
     r.suite = f[k++], r.scenario = f[k++], r.planner = f[k++], r.mode = f[k++];
     r.limit_s = num();
@@ -1276,6 +1267,11 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
   }
   return out;
 }
+
+Interrupted::Interrupted(std::string folder, std::size_t runs)
+    : Error(fmt::format("interrupted: {} completed runs written to {}/runs.csv", runs, folder)),
+      folder_(std::move(folder)),
+      runs_(runs) {}
 
 std::vector<SuiteResult> run_suites(const std::string& suite, const SuiteOptions& opt) {
   const auto& names = suite_names();

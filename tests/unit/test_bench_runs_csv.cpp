@@ -92,6 +92,12 @@ TEST(BenchRunsCsv, RefusesWhatItDidNotWrite) {
   std::string bad = good;
   bad.replace(bad.find(",4040,"), 6, ",40x0,");
   expect_refused(bad, "line 2: evaluations: not a whole number: '40x0'");
+  bad = good;
+  bad.replace(bad.find(",4040,"), 6, ",-4040,");
+  expect_refused(bad, "line 2: evaluations: not a whole number: '-4040'");
+  bad = good;
+  bad.replace(bad.find(",10.5,"), 6, ",,");
+  expect_refused(bad, "line 2: length: not a number: ''");
   EXPECT_THROW(read_runs_csv("/nonexistent/runs.csv"), InputError);
 }
 

@@ -2,9 +2,8 @@
 // The paper's four experiment groups (section V, ../shared/spec/experiments.md)
 // as benchmark suites at equal budgets (docs/bench.md): which scenarios, which
 // planners, which budgets, every run recorded, and one report per suite.
-#include <fmt/format.h>
-
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -41,7 +40,8 @@ struct SuiteOptions {
   bool quick = false;                                                ///< marks the report as a quick run
   bool view = false;        ///< also write a 3-D view (view-MAP.html, docs/view.md) beside each map's paths
   int evolve_missions = 1;  ///< missions suite: EP evolves on the map's own mission and K-1 random ones
-  std::function<void(const Progress&)> progress;  ///< called under a lock, at most twice a second
+  /// Called under a lock, at most twice a second; once it throws, never again.
+  std::function<void(const Progress&)> progress;
   /// Once set (by a signal handler, another thread, or the suite itself when
   /// `progress` throws), the suite starts no more runs or evolutions: the runs
   /// under way finish, runs.csv is written with every completed run, and
@@ -59,10 +59,7 @@ struct SuiteOptions {
 /// holds the runs completed before it stopped (the suites before it are whole).
 class Interrupted : public Error {
  public:
-  Interrupted(std::string folder, std::size_t runs)
-      : Error(fmt::format("interrupted: {} completed runs written to {}/runs.csv", runs, folder)),
-        folder_(std::move(folder)),
-        runs_(runs) {}
+  Interrupted(std::string folder, std::size_t runs);
   const std::string& folder() const { return folder_; }
   std::size_t runs() const { return runs_; }
 
