@@ -491,20 +491,53 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   const std::vector<std::uint64_t> top = top_genomes(k);
   std::vector<GenomeScore> fresh;
   const double rescore_start = elapsed_s();
+  const bool bounded = started_ && opt_.budget_s > 0;
+  const int racers_wanted = race_size(static_cast<int>(top.size()));
+  // Progress counts runs per mission (a finalist's `repeats`, a racer's race
+  // runs), so that the time left it implies holds across the two stages.
+  int missions = 1, done_runs = 0, total_runs = 0;
+  // The finalists by their fresh F_EP, best first.
+  const auto fresh_order = [&] {
+    std::vector<std::size_t> order(fresh.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return fresh[a].f_ep > fresh[b].f_ep; });
+    return order;
+  };
+  // The wall time of a race of the best `racers` re-scored so far, `per_mission`
+  // runs per mission each: their run times scaled by the re-scoring's wall
+  // seconds per second of run time.
+  const auto race_wall_s = [&](const std::vector<std::size_t>& order, int racers, int per_mission) {
+    double rescore_work = 0, race_work = 0;
+    for (const GenomeScore& f : fresh) rescore_work += f.time_s * f.runs;
+    for (int i = 0; i < std::min(racers, static_cast<int>(order.size())); ++i) {
+      const GenomeScore& f = fresh[order[static_cast<std::size_t>(i)]];
+      race_work += f.time_s * f.runs * static_cast<double>(per_mission) / std::max(1, repeats);
+    }
+    return rescore_work > 0 ? race_work * (elapsed_s() - rescore_start) / rescore_work : 0.0;
+  };
   // In chunks (8 by default) for the progress and the budget; a genome's fresh
   // score depends only on (seed, genome), so the chunks give the scores one batch would.
   // The budget covers the re-scoring: the finalists come best first, and once
   // the next chunk would end past the budget (as long as the last one took)
-  // the rest are left out; the first chunk always runs.
+  // the rest are left out; the first chunk always runs. The race comes first
+  // (docs/programmer.md, "Terminate and output"): once as many finalists as
+  // race are re-scored, a chunk that would leave the race less than its full
+  // runs is left out too, since a shortened race picks by luck more often than
+  // the finalists ranked last would have won.
   const std::size_t step =
       static_cast<std::size_t>(chunk > 0 ? chunk : std::max(1, (static_cast<int>(top.size()) + 7) / 8));
-  // Progress counts runs per mission (a finalist's `repeats`, a racer's race
-  // runs), so that the time left it implies holds across the two stages.
-  int missions = 1, done_runs = 0, total_runs = 0;
   double last_chunk_s = 0;
   for (std::size_t at = 0; at < top.size(); at += step) {
     const double now = elapsed_s();
-    if (at > 0 && started_ && opt_.budget_s > 0 && eval_.agree(now + last_chunk_s > opt_.budget_s)) break;
+    if (at > 0 && bounded) {
+      bool stop = now + last_chunk_s > opt_.budget_s;
+      if (!stop && racers_wanted > 0 && static_cast<int>(fresh.size()) >= racers_wanted)
+        stop =
+            now + last_chunk_s + race_wall_s(fresh_order(), racers_wanted, race_repeats_per_mission(opt_, missions)) >
+            opt_.budget_s;
+      if (eval_.agree(stop)) break;
+    }
     const std::vector<std::uint64_t> part(top.begin() + static_cast<long>(at),
                                           top.begin() + static_cast<long>(std::min(top.size(), at + step)));
     std::vector<GenomeScore> got;
@@ -525,31 +558,18 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   // final_race_repeats more fresh runs each (spread over the missions) and the best by all their fresh
   // runs wins. Their new seeds depend only on (master seed, genome), so the
   // result stays independent of threads and ranks.
-  std::vector<std::size_t> order(fresh.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return fresh[a].f_ep > fresh[b].f_ep; });
+  std::vector<std::size_t> order = fresh_order();
   const int racers = race_size(static_cast<int>(fresh.size()));
   if (racers > 0) {
-    // Its wall time, from the re-scoring's: wall seconds per second of run time.
-    const double rescore_wall = elapsed_s() - rescore_start;
     const int full = race_repeats_per_mission(opt_, missions);
-    double rescore_work = 0, race_work = 0;
-    for (const GenomeScore& f : fresh) rescore_work += f.time_s * f.runs;
     std::vector<std::uint64_t> genomes;
-    for (int i = 0; i < racers; ++i) {
-      const GenomeScore& f = fresh[order[i]];
-      genomes.push_back(top[order[i]]);
-      race_work += f.time_s * f.runs * static_cast<double>(full) / std::max(1, repeats);
-    }
+    for (int i = 0; i < racers; ++i) genomes.push_back(top[order[i]]);
     // With a budget, the race runs as many runs per racer as fit in the time
     // left (the reserve is an estimate, and the re-scoring may have taken
     // longer): all of its runs, or half, a quarter, ... down to
     // kMinRaceRepeats runs over all missions, the most that fit on every process.
-    const double estimate = rescore_work > 0 ? race_work * rescore_wall / rescore_work : 0;
-    const double per_repeat = estimate / full;
+    const double per_repeat = race_wall_s(order, racers, full) / full;
     const double left = opt_.budget_s - elapsed_s();
-    const bool bounded = started_ && opt_.budget_s > 0;
     const int fewest = (std::min(kMinRaceRepeats, opt_.final_race_repeats) + missions - 1) / missions;
     int race_repeats = full;
     while (bounded && race_repeats > 0 && eval_.agree(race_repeats * per_repeat > left))

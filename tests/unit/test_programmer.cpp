@@ -5,7 +5,9 @@
 #include "test_helpers.hpp"
 
 #include <bit>
+#include <chrono>
 #include <functional>
+#include <thread>
 
 #include "evoprog/core/error.hpp"
 #include "evoprog/evaluation/paper_cost.hpp"
@@ -247,10 +249,12 @@ class RecordingEvaluator final : public GenomeEvaluator {
       for (int r = 0; r < repeats * missions; ++r) runs.push_back(outcome(f, 0, !failed, t, 10));
       out.push_back(aggregate_runs(runs, opt_));
       repeats_seen.push_back(repeats);
+      if (sleep_runs) std::this_thread::sleep_for(std::chrono::duration<double>(t * repeats * missions));
     }
   }
   std::string name() const override { return "recording"; }
-  int missions = 1;  ///< every genome runs `repeats` times on each of them
+  int missions = 1;         ///< every genome runs `repeats` times on each of them
+  bool sleep_runs = false;  ///< take as long in wall time as the runs it reports
   std::vector<std::uint64_t> seen, seeds;
   std::vector<int> repeats_seen;
   std::function<bool(std::uint64_t genome, std::uint64_t seed_base)> fails;
@@ -371,6 +375,32 @@ TEST(Programmer, FinalizeStopsAtTheBudget) {
       EXPECT_EQ(best, p.top_genomes(1)[0]);
     }
   }
+}
+
+TEST(Programmer, AShortBudgetLeavesOutFinalistsBeforeItShortensTheRace) {
+  // Every finalist's re-scoring and every racer's race take 0.2 s of wall
+  // time (two runs of 0.1 s); 1.1 s are left. The re-scoring stops once the
+  // next finalist would leave the two racers less than their 0.4 s (after
+  // three finalists, at 0.6 s), and the race runs in full. Re-scoring until
+  // the budget alone (five finalists, to 1.0 s) would leave no time to race.
+  ProgrammerOptions o = small();
+  o.generations = 1, o.budget_s = 1.1;
+  o.final_race = 2, o.final_race_repeats = 2;
+  RecordingEvaluator ev(o, [](double) { return 0.1; });
+  Programmer p(o, ev);
+  p.run();
+  ev.sleep_runs = true;
+  const std::size_t before = ev.seen.size();
+  const auto [best, score] = p.finalize(8, 2, {}, 1);
+  int rescored = 0, raced = 0;
+  for (std::size_t i = before; i < ev.seen.size(); ++i) {
+    rescored += ev.seeds[i] == p.rescore_seed() ? 1 : 0;
+    raced += ev.seeds[i] == p.race_seed() ? 1 : 0;
+  }
+  EXPECT_GE(rescored, 2);
+  EXPECT_LE(rescored, 4);
+  EXPECT_EQ(raced, 2);
+  EXPECT_EQ(score.runs, 2 + 2);
 }
 
 TEST(Programmer, TheRaceSpreadsItsRunsOverTheMissions) {

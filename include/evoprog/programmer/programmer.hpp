@@ -218,8 +218,10 @@ class Programmer {
   /// race runs), so that `total` is proportional to the work of both stages.
   /// With a budget (ProgrammerOptions::budget_s), a chunk that would end past it
   /// (judged by the last chunk's time) is not started: the best of the finalists
-  /// re-scored so far wins (the first chunk always runs); the race runs as many
-  /// of its runs per racer as fit in the time left (halving, none below 10).
+  /// re-scored so far wins (the first chunk always runs). Once as many finalists
+  /// as race are re-scored, a chunk after which the race's full runs would not
+  /// fit is not started either; the race runs as many of its runs per racer as
+  /// fit in the time left (halving, none below 10).
   std::pair<std::uint64_t, GenomeScore> finalize(int k, int repeats, const std::function<void(int, int)>& progress = {},
                                                  int chunk = 0);
   /// The `k` best distinct genomes ever scored, by their evolution F_EP.
