@@ -531,12 +531,11 @@ std::pair<std::uint64_t, GenomeScore> Programmer::finalize(int k, int repeats,
   for (std::size_t at = 0; at < top.size(); at += step) {
     const double now = elapsed_s();
     if (at > 0 && bounded) {
-      bool stop = now + last_chunk_s > opt_.budget_s;
-      if (!stop && racers_wanted > 0 && static_cast<int>(fresh.size()) >= racers_wanted)
-        stop =
-            now + last_chunk_s + race_wall_s(fresh_order(), racers_wanted, race_repeats_per_mission(opt_, missions)) >
-            opt_.budget_s;
-      if (eval_.agree(stop)) break;
+      // What the race's full runs need, once its racers are re-scored (no race: 0).
+      const double race = static_cast<int>(fresh.size()) >= racers_wanted
+                              ? race_wall_s(fresh_order(), racers_wanted, race_repeats_per_mission(opt_, missions))
+                              : 0.0;
+      if (eval_.agree(now + last_chunk_s + race > opt_.budget_s)) break;
     }
     const std::vector<std::uint64_t> part(top.begin() + static_cast<long>(at),
                                           top.begin() + static_cast<long>(std::min(top.size(), at + step)));
