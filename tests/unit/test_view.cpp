@@ -157,6 +157,29 @@ TEST(View, ChristmasIslandDecimatedWithFullResolutionClearance) {
   EXPECT_LE(html.size(), 8u << 20);
 }
 
+TEST(View, SalishSeaExampleHasItsCoastline) {
+  // A real DEM with sea (data/dem/salish-sea-2431m.asc, depths set to 0).
+  const std::string file = std::string(EVOPROG_SOURCE_DIR) + "/examples/salish-sea.json";
+  const Scenario s = load_scenario(file);
+  const Terrain& t = *s.terrain;
+  ASSERT_EQ(t.cols(), 120);
+  ASSERT_EQ(t.rows(), 91);
+  long sea = 0;
+  double top = 0;
+  for (int j = 0; j < t.rows(); ++j)
+    for (int i = 0; i < t.cols(); ++i) {
+      EXPECT_GE(t.at(i, j), 0.0) << i << ", " << j;
+      sea += t.at(i, j) <= 0 ? 1 : 0;
+      top = std::max(top, t.at(i, j));
+    }
+  EXPECT_NEAR(static_cast<double>(sea) / (t.cols() * t.rows()), 0.444, 0.005);
+  EXPECT_DOUBLE_EQ(top, 2205.0);
+  const json d = page_data(render_view(s, {}, {}));
+  EXPECT_TRUE(d["terrain"]["sea"].get<bool>());
+  EXPECT_DOUBLE_EQ(d["terrain"]["ramp_lo"].get<double>(), 0.0);
+  EXPECT_EQ(d["terrain"]["stride"].get<int>(), 1);  // 6 972 triangles: drawn whole
+}
+
 TEST(View, SeaOnADemOnly) {
   const std::vector<double> h{-5, -1, 0, 3, 8, -2, 1, 4, 9, 12, -3, 2, 5, 10, 14, -4, 3, 6, 11, 15};
   const json dem = page_data(render_view(small_grid(h, TerrainSource::Kind::File), {}, {}));
