@@ -452,8 +452,11 @@ std::string stats_table(const std::vector<RunRecord>& runs, const std::string& s
 std::string goals_text(const std::vector<RunRecord>& runs, const std::vector<std::string>& scenarios,
                        const std::vector<std::string>& planners) {
   std::string t =
-      "| map | EP SR % (native) | >= 99 %? | equal time: best SR? | equal time: lowest mean F? | uniform: best SR? |\n"
-      "|---|---|---|---|---|---|\n";
+      "| map | EP SR % (native) | >= 99 %? | equal time: best SR? | equal time: lowest mean F? | uniform: best SR? | "
+      "EP beats the original in mean F and violation? | the general planner: beats the original in mean F? falls "
+      "below EP in mean F? in violation? |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  const bool has_general = std::find(planners.begin(), planners.end(), "hhpso") != planners.end();
   for (const auto& sc : scenarios) {
     const Summary ep = summarise(select(runs, sc, "EP", "native"));
     const auto best_of = [&](const std::string& mode, bool by_sr) {
@@ -471,9 +474,27 @@ std::string goals_text(const std::vector<RunRecord>& runs, const std::vector<std
       if (e.n == 0) return std::string("-");
       return beaten.empty() ? std::string("yes") : "no: " + beaten;
     };
-    t += fmt::format("| {} | {:.0f} | {} | {} | {} | {} |\n", sc, 100 * ep.sr.p,
+    // The paper's own comparisons in its density and terrain tables, at the
+    // native budgets: the evolved planner better than the original (the
+    // on-board GA) in fitness and in constraints; the general planner (hhpso,
+    // evolved over 100 scenarios) better than the original and worse than the
+    // map's own evolved planner.
+    const Summary ga = summarise(select(runs, sc, "ga", "native"));
+    std::string vs_original = "-", general = "-";
+    if (ga.n > 0 && ep.n > 0)
+      vs_original = fmt::format("{}: F {:.3f} vs {:.3f}, violation {:.3g} vs {:.3g}",
+                                ep.mean_f < ga.mean_f && ep.mean_violation < ga.mean_violation ? "yes" : "no",
+                                ep.mean_f, ga.mean_f, ep.mean_violation, ga.mean_violation);
+    const Summary gp = has_general ? summarise(select(runs, sc, "hhpso", "native")) : Summary{};
+    if (gp.n > 0 && ga.n > 0 && ep.n > 0)
+      general = fmt::format("{}, {}, {}: F {:.3f} vs ga {:.3f}, EP {:.3f}; violation {:.3g} vs EP {:.3g}",
+                            gp.mean_f < ga.mean_f ? "yes" : "no", ep.mean_f < gp.mean_f ? "yes" : "no",
+                            ep.mean_violation < gp.mean_violation ? "yes" : "no", gp.mean_f, ga.mean_f, ep.mean_f,
+                            gp.mean_violation, ep.mean_violation);
+    t += fmt::format("| {} | {:.0f} | {} | {} | {} | {} | {} | {} |\n", sc, 100 * ep.sr.p,
                      ep.sr.p >= 0.99 ? "yes" : fmt::format("no (by {:.0f} points)", 100 * (0.99 - ep.sr.p)),
-                     best_of("equal-time", true), best_of("equal-time", false), best_of("uniform", true));
+                     best_of("equal-time", true), best_of("equal-time", false), best_of("uniform", true), vs_original,
+                     general);
   }
   return t;
 }

@@ -89,6 +89,15 @@ for suite, maps in expected.items():
     if suite != "missions": needles.append("Goals (issue 8)")
     for needle in needles:
         if needle not in report: fail(f"{suite}: report lacks {needle!r}")
+    if suite != "missions":
+        # The goals table: a row per map with the paper's comparisons against the original (ga) and the
+        # general planner (hhpso, not among these planners: "-").
+        goals = report.split("## Goals (issue 8)")[1].split("\n## ")[0]
+        cells = [[c.strip() for c in line.strip("|").split("|")] for line in goals.splitlines() if line.startswith("| ")]
+        if len(cells) != maps + 1 or any(len(c) != 8 for c in cells): fail(f"{suite}: goals table {cells}")
+        for c in cells[1:]:
+            if not re.match(r"^(yes|no): F [0-9.]+ vs [0-9.]+, violation [0-9.e+-]+ vs [0-9.e+-]+$", c[6]) or c[7] != "-":
+                fail(f"{suite}: goals row {c}")
     # Every figure and file the report links is in the folder.
     for link in re.findall(r"\]\(([^)#]+)\)", report):
         if "://" not in link and not os.path.exists(os.path.join(d, link)): fail(f"{suite}: report links {link}, not written")
