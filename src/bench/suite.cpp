@@ -456,7 +456,6 @@ std::string goals_text(const std::vector<RunRecord>& runs, const std::vector<std
       "EP beats the original in mean F and violation? | the general planner: beats the original in mean F? falls "
       "below EP in mean F? in violation? |\n"
       "|---|---|---|---|---|---|---|---|\n";
-  const bool has_general = std::find(planners.begin(), planners.end(), "hhpso") != planners.end();
   for (const auto& sc : scenarios) {
     const Summary ep = summarise(select(runs, sc, "EP", "native"));
     const auto best_of = [&](const std::string& mode, bool by_sr) {
@@ -485,7 +484,7 @@ std::string goals_text(const std::vector<RunRecord>& runs, const std::vector<std
       vs_original = fmt::format("{}: F {:.3f} vs {:.3f}, violation {:.3g} vs {:.3g}",
                                 ep.mean_f < ga.mean_f && ep.mean_violation < ga.mean_violation ? "yes" : "no",
                                 ep.mean_f, ga.mean_f, ep.mean_violation, ga.mean_violation);
-    const Summary gp = has_general ? summarise(select(runs, sc, "hhpso", "native")) : Summary{};
+    const Summary gp = summarise(select(runs, sc, "hhpso", "native"));  // n = 0 when not a row
     if (gp.n > 0 && ga.n > 0 && ep.n > 0)
       general = fmt::format("{}, {}, {}: F {:.3f} vs ga {:.3f}, EP {:.3f}; violation {:.3g} vs EP {:.3g}",
                             gp.mean_f < ga.mean_f ? "yes" : "no", ep.mean_f < gp.mean_f ? "yes" : "no",
