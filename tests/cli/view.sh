@@ -110,14 +110,24 @@ def read_png(path):
     return w, h, [(r[x], r[x + 1], r[x + 2]) for r in rows for x in range(0, stride, bpp)]
 
 w, h, px = read_png(sys.argv[1])
-colours = re.findall(r'"colour":"(#[0-9a-f]{6})"', open(sys.argv[2]).read())
-assert len(colours) == 2, colours
+page = open(sys.argv[2]).read()
 background = max(set(px[::97]), key=px[::97].count)
 drawn = sum(1 for p in px if max(abs(p[k] - background[k]) for k in range(3)) > 24)
 distinct = len(set(px))
 print(f'screenshot {w}x{h}: {100 * drawn / len(px):.0f}% drawn, {distinct} colours')
 assert drawn > 0.2 * len(px), 'the canvas is (nearly) blank'
 assert distinct > 500, 'too few colours for a shaded terrain'
+if len(sys.argv) > 3:
+    # check_png.py SHOT PAGE LO HI: the share of the canvas in the sea colour (a flat sea, lit
+    # at 0.99 of its colour) lies in [LO, HI].
+    sea = re.search(r'"sea":"(#[0-9a-f]{6})"', page).group(1)
+    rgb = [int(sea[k:k + 2], 16) for k in (1, 3, 5)]
+    share = sum(1 for p in px if max(abs(p[k] - rgb[k]) for k in range(3)) <= 12) / len(px)
+    print(f'sea colour {sea}: {100 * share:.1f}% of the canvas')
+    assert float(sys.argv[3]) <= share <= float(sys.argv[4]), f'sea share {share:.3f}'
+    sys.exit(0)
+colours = re.findall(r'"colour":"(#[0-9a-f]{6})"', page)
+assert len(colours) == 2, colours
 hsv = [colorsys.rgb_to_hsv(*(v / 255 for v in p)) for p in px]
 for c in colours:
     th, ts, tv = colorsys.rgb_to_hsv(*(int(c[k:k + 2], 16) / 255 for k in (1, 3, 5)))
@@ -128,5 +138,18 @@ EOF
 check "screenshot shows terrain and both paths" "python3 $tmp/check_png.py $tmp/shot.png $tmp/view.html"
 sed "s/^/  /" "$tmp/out"
 if [ -n "$(console_of "$tmp/shot.log")" ]; then echo "FAIL console (screenshot):"; console_of "$tmp/shot.log"; fail=1; fi
+
+# A real DEM with sea (examples/salish-sea.json) shows its coastline: the sea
+# colour covers at least 2 % of the canvas (5 % measured); on the default scenario (no sea) it
+# covers none, so the check can fail.
+examples="$(cd "${2:-.}/.." && pwd)/examples"
+check "view salish sea" "$ep view $examples/salish-sea.json --output $tmp/sea.html"
+browse --screenshot="$tmp/sea.png" --window-size=1200,800 --hide-scrollbars --virtual-time-budget=5000 \
+  "file://$tmp/sea.html#bare" >/dev/null 2>"$tmp/sea.log"
+check "screenshot shows the sea" "python3 $tmp/check_png.py $tmp/sea.png $tmp/sea.html 0.02 1"
+sed "s/^/  /" "$tmp/out"
+check "default scenario shows no sea" "python3 $tmp/check_png.py $tmp/shot.png $tmp/view.html 0 0.01"
+sed "s/^/  /" "$tmp/out"
+if [ -n "$(console_of "$tmp/sea.log")" ]; then echo "FAIL console (sea):"; console_of "$tmp/sea.log"; fail=1; fi
 [ $fail -eq 0 ] && echo "all view checks pass"
 exit $fail
