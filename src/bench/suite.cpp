@@ -478,17 +478,18 @@ std::string goals_text(const std::vector<RunRecord>& runs, const std::vector<std
     // on-board GA) in fitness and in constraints; the general planner (hhpso,
     // evolved over 100 scenarios) better than the original and worse than the
     // map's own evolved planner.
+    const auto yes = [](bool b) { return b ? "yes" : "no"; };
     const Summary ga = summarise(select(runs, sc, "ga", "native"));
+    const Summary gp = summarise(select(runs, sc, "hhpso", "native"));  // n = 0 when not a row
     std::string vs_original = "-", general = "-";
     if (ga.n > 0 && ep.n > 0)
       vs_original = fmt::format("{}: F {:.3f} vs {:.3f}, violation {:.3g} vs {:.3g}",
-                                ep.mean_f < ga.mean_f && ep.mean_violation < ga.mean_violation ? "yes" : "no",
-                                ep.mean_f, ga.mean_f, ep.mean_violation, ga.mean_violation);
-    const Summary gp = summarise(select(runs, sc, "hhpso", "native"));  // n = 0 when not a row
+                                yes(ep.mean_f < ga.mean_f && ep.mean_violation < ga.mean_violation), ep.mean_f,
+                                ga.mean_f, ep.mean_violation, ga.mean_violation);
     if (gp.n > 0 && ga.n > 0 && ep.n > 0)
       general = fmt::format("{}, {}, {}: F {:.3f} vs ga {:.3f}, EP {:.3f}; violation {:.3g} vs EP {:.3g}",
-                            gp.mean_f < ga.mean_f ? "yes" : "no", ep.mean_f < gp.mean_f ? "yes" : "no",
-                            ep.mean_violation < gp.mean_violation ? "yes" : "no", gp.mean_f, ga.mean_f, ep.mean_f,
+                            yes(gp.mean_f < ga.mean_f), yes(ep.mean_f < gp.mean_f),
+                            yes(ep.mean_violation < gp.mean_violation), gp.mean_f, ga.mean_f, ep.mean_f,
                             gp.mean_violation, ep.mean_violation);
     t += fmt::format("| {} | {:.0f} | {} | {} | {} | {} | {} | {} |\n", sc, 100 * ep.sr.p,
                      ep.sr.p >= 0.99 ? "yes" : fmt::format("no (by {:.0f} points)", 100 * (0.99 - ep.sr.p)),
