@@ -64,6 +64,12 @@ int cmd_bench_latency(const LatencyArgs& a) {
   fmt::print("cpu        p50 {:.3f} ms  p99 {:.3f} ms  (the planning thread)\n", r.cpu_p50_s * 1e3, r.cpu_p99_s * 1e3);
   fmt::print("wall/model {:.2f} (medians)\n", r.model_p50_s > 0 ? r.wall_p50_s / r.model_p50_s : 0.0);
   fmt::print("success    {:.1f} %  ({:.0f} evaluations per run)\n", r.success_rate * 100, r.mean_evaluations);
+  fmt::print("strict     {:.1f} %  (and no segment across a no-fly zone)\n", r.strict_success_rate * 100);
+  if (r.failures > 0) {
+    const auto& f = r.failed_by;
+    fmt::print("failed     {} runs, violating climb {}, glide {}, min_height {}, no_fly {}, range {}\n", r.failures,
+               f[0], f[1], f[2], f[3], f[4]);
+  }
   return 0;
 }
 

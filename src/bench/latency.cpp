@@ -33,7 +33,7 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
                               const LatencyOptions& options) {
   LatencyReport r;
   r.runs = std::max(0, options.runs);
-  int successes = 0;
+  int successes = 0, strict = 0;
   double evaluations = 0;
   const std::string name = cost->mission().scenario().name;
   for (int w = 1; w <= options.warmup; ++w)
@@ -45,6 +45,12 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
     r.wall_s.push_back(p.time_s);
     r.model_s.push_back(p.model_time_s);
     successes += p.eval.success ? 1 : 0;
+    strict += p.eval.success && p.eval.no_fly_segments == 0 ? 1 : 0;
+    if (!p.eval.success) {
+      ++r.failures;
+      const auto g = p.eval.g.as_array();
+      for (std::size_t k = 0; k < g.size(); ++k) r.failed_by[k] += Constraints::is_violated(g[k]) ? 1 : 0;
+    }
     evaluations += static_cast<double>(p.evaluations);
     if (p.status == to_string(PlanStatus::Deadline)) ++r.deadline_stops;
   }
@@ -60,6 +66,7 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
   r.cpu_p50_s = percentile(r.cpu_s, 0.5);
   r.cpu_p99_s = percentile(r.cpu_s, 0.99);
   r.success_rate = successes / static_cast<double>(r.runs);
+  r.strict_success_rate = strict / static_cast<double>(r.runs);
   r.mean_evaluations = evaluations / r.runs;
   return r;
 }

@@ -517,7 +517,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
 
 int Constraints::violated() const {
   int n = 0;
-  for (double v : as_array()) n += v > 1e-12 ? 1 : 0;
+  for (double v : as_array()) n += is_violated(v) ? 1 : 0;
   return n;
 }
 
@@ -525,11 +525,11 @@ bool is_success(const Constraints& g) {
   int n = 0;
   double worst = 0;
   for (double v : g.as_array())
-    if (v > 1e-12) {
+    if (Constraints::is_violated(v)) {
       ++n;
       worst = std::max(worst, v);
     }
-  return n == 0 || (n == 1 && worst <= 0.1 + 1e-12);
+  return n == 0 || (n == 1 && worst <= 0.1 + Constraints::kTolerance);
 }
 
 }  // namespace evoprog

@@ -4,6 +4,7 @@
 // and model time with its success rate; and the wall-versus-model sweep over
 // random genomes that checks the model time of docs/programmer.md against the
 // wall clock. `evoprog bench latency` and bench/bench_wall_model.cpp call it.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,6 +37,14 @@ struct LatencyReport {
   /// CPU time of the planning thread (less sensitive than wall time to a loaded machine).
   double cpu_p50_s = 0, cpu_p99_s = 0;
   double success_rate = 0;  ///< share of runs whose path is a success (paper section V.B)
+  /// Share of runs that are a success and whose path crosses no no-fly zone
+  /// with a segment (the suites' strict rule, docs/bench.md).
+  double strict_success_rate = 0;
+  int failures = 0;  ///< runs whose path is not a success
+  /// Of the failed runs, how many violate each constraint (climb, glide,
+  /// min_height, no_fly, range, in Constraints::as_array's order); a run that
+  /// violates two counts under both. What a planner fails on, at a glance.
+  std::array<int, 5> failed_by{};
   double mean_evaluations = 0;
   int deadline_stops = 0;                      ///< runs that ended at the hard deadline
   std::vector<double> wall_s, model_s, cpu_s;  ///< per run, in seed order

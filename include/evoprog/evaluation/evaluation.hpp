@@ -17,6 +17,11 @@ struct Objectives {
 /// minimum height (eqs. `climbing`, `gliding`, g3), h1 waypoints inside a no-fly
 /// zone (eq. `NFZ`), h2 control points out of the mission range (eq. `mission_range`).
 struct Constraints {
+  /// A constraint counts as violated when its value exceeds this (rounding
+  /// noise of a path on the boundary is not a violation).
+  static constexpr double kTolerance = 1e-12;
+  static bool is_violated(double v) { return v > kTolerance; }
+
   double climb = 0, glide = 0, min_height = 0, no_fly = 0, range = 0;
   std::array<double, 5> as_array() const { return {climb, glide, min_height, no_fly, range}; }
   /// Number of violated constraints.
