@@ -459,7 +459,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   out.f.missile = missile;
 
   // h1 (eq. `NFZ`): waypoints strictly inside a no-fly zone (each counted once),
-  // and the segments that cross one.
+  // and the segments that cross one (counted into h1 under the strict rule).
   int inside = 0, crossing = 0;
   if (!nfz_.empty()) {
     char in_stack[Scratch::kStack], cross_stack[Scratch::kStack];
@@ -505,7 +505,7 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   out.g.climb = climb;
   out.g.glide = glide;
   out.g.min_height = std::max(0.0, min_height);
-  out.g.no_fly = inside;
+  out.g.no_fly = inside + (sc.no_fly_rule == NoFlyRule::Segments ? crossing : 0);
   out.g.range = out_of_range;
   out.no_fly_segments = crossing;
   out.work = {pairs, terms};

@@ -282,6 +282,13 @@ Scenario scenario_from_json(const json& j, const std::string& origin, const std:
     if (!(m > 0)) c.fail("range_margin", fmt::format("{} must be positive (map units)", show(*it)));
     s.range_margin = m;
   }
+  if (auto it = j.find("no_fly_rule"); it != j.end()) {
+    const std::string rule = it->is_string() ? it->get<std::string>() : "";
+    if (rule == "segments")
+      s.no_fly_rule = NoFlyRule::Segments;
+    else if (rule != "waypoints")
+      c.fail("no_fly_rule", fmt::format("unknown rule {} (known: waypoints, segments)", show(*it)));
+  }
   if (auto it = j.find("weights"); it != j.end()) {
     if (!it->is_array() || it->size() != 5)
       c.fail("weights", fmt::format("expected 5 numbers w1..w5, got {}", show(*it)));
@@ -320,6 +327,8 @@ Scenario scenario_from_json(const json& j, const std::string& origin, const std:
   std::string base = base_dir;
   read_terrain(c, member(c, j, "", "terrain"), base, s);
   if (auto it = j.find("cost_model"); it != j.end()) read_cost_model(c, *it, s);
+  if (s.spso && s.no_fly_rule != NoFlyRule::Waypoints)
+    c.fail("no_fly_rule", "applies to the paper's cost model; the SPSO cost model's no-fly term is its own");
   if (s.start_z && *s.start_z < s.terrain->height(s.start.x, s.start.y) - 1e-9)
     c.fail("start[2]",
            fmt::format("height {} is below the ground ({})", *s.start_z, s.terrain->height(s.start.x, s.start.y)));
@@ -483,6 +492,7 @@ json scenario_to_json(const Scenario& s) {
   j["uav"] = {{"safe_height", s.safe_height}};
   j["weights"] = s.weights;
   if (s.range_margin) j["range_margin"] = *s.range_margin;
+  if (s.no_fly_rule == NoFlyRule::Segments) j["no_fly_rule"] = "segments";
   if (s.spso) {
     const SpsoSettings& sp = *s.spso;
     json th = json::array();

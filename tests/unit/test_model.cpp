@@ -147,6 +147,44 @@ TEST(PaperCost, NoFlyZoneCountsTheWaypointsInside) {
   EXPECT_FALSE(e.success);
 }
 
+TEST(PaperCost, StrictNoFlyRuleCountsTheSegmentsThatCutACorner) {
+  // Four waypoints, none inside the zone [40, 60] x [40, 60], whose second
+  // segment (x + y = 82) cuts its corner: the paper's h1 sees nothing, the
+  // strict rule (scenario "no_fly_rule": "segments") counts the segment and
+  // fails the path.
+  auto s = grid_scenario(flat);
+  s->start_z = s->goal_z = 5.0;
+  s->start = {0, 50};
+  s->goal = {100, 50};
+  s->no_fly_zones = {{40, 60, 40, 60}};
+  Path3 w(4);
+  w.set(0, {0, 50, 5});
+  w.set(1, {30, 52, 5});
+  w.set(2, {52, 30, 5});
+  w.set(3, {100, 50, 5});
+  Evaluation paper, strict;
+  PaperCost(std::make_shared<const Mission>(s)).evaluate(w, w, paper);
+  s->no_fly_rule = NoFlyRule::Segments;
+  PaperCost(std::make_shared<const Mission>(s)).evaluate(w, w, strict);
+  EXPECT_EQ(paper.no_fly_segments, 1);
+  EXPECT_EQ(strict.no_fly_segments, 1);
+  EXPECT_EQ(paper.g.no_fly, 0);
+  EXPECT_EQ(strict.g.no_fly, 1);
+  EXPECT_FALSE(strict.success);
+  // Everything else is the same evaluation.
+  EXPECT_EQ(paper.fitness, strict.fitness);
+  EXPECT_EQ(paper.g.climb, strict.g.climb);
+  EXPECT_EQ(paper.g.range, strict.g.range);
+  EXPECT_EQ(paper.success, is_success(paper.g));
+  // A path that keeps clear of the zone is the same under both rules.
+  const Path3 clear = line({0, 50, 5}, {100, 50, 5}, 2);
+  s->no_fly_zones = {{40, 60, 55, 60}};
+  Evaluation c;
+  PaperCost(std::make_shared<const Mission>(s)).evaluate(clear, clear, c);
+  EXPECT_EQ(c.g.no_fly, 0);
+  EXPECT_EQ(c.no_fly_segments, 0);
+}
+
 TEST(PaperCost, MinimumHeightAllowsTakeOffAndLanding) {
   auto s = grid_scenario(flat);
   s->safe_height = 2;

@@ -105,6 +105,29 @@ TEST(ScenarioIo, RangeMarginSetsTheMissionRangesDeltaD) {
   }
 }
 
+TEST(ScenarioIo, NoFlyRuleIsReadWrittenAndChecked) {
+  // Absent: the paper's rule, not written back; "segments": the strict rule,
+  // written back; anything else, or with the SPSO cost model: an error naming the field.
+  nlohmann::json j = scenario_to_json(default_scenario());
+  EXPECT_FALSE(j.contains("no_fly_rule"));
+  EXPECT_EQ(scenario_from_json(j, "mem.json", "").no_fly_rule, NoFlyRule::Waypoints);
+  j["no_fly_rule"] = "waypoints";
+  EXPECT_EQ(scenario_from_json(j, "mem.json", "").no_fly_rule, NoFlyRule::Waypoints);
+  j["no_fly_rule"] = "segments";
+  const Scenario strict = scenario_from_json(j, "mem.json", "");
+  EXPECT_EQ(strict.no_fly_rule, NoFlyRule::Segments);
+  EXPECT_EQ(scenario_to_json(strict).at("no_fly_rule"), "segments");
+  for (const nlohmann::json& bad : {nlohmann::json("edges"), nlohmann::json(1), nlohmann::json(true)}) {
+    j["no_fly_rule"] = bad;
+    try {
+      scenario_from_json(j, "mem.json", "");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("mem.json: no_fly_rule: unknown rule"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ScenarioIo, WriteReadRoundTripIsAtomic) {
   const fs::path dir = fs::temp_directory_path() / "evoprog-io-test";
   fs::create_directories(dir);

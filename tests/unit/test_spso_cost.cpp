@@ -185,6 +185,14 @@ TEST(SpsoCost, ScenarioFieldIsValidated) {
   ASSERT_TRUE(t.spso.has_value());
   EXPECT_EQ(t.spso->waypoints, s.spso->waypoints);
   EXPECT_EQ(t.spso->weights, s.spso->weights);
+  // The strict no-fly rule is the paper's cost model's: refused with SPSO's.
+  j["no_fly_rule"] = "segments";
+  try {
+    scenario_from_json(j, "s.json", "");
+    FAIL() << "accepted no_fly_rule with the SPSO cost model";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.json: no_fly_rule"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SpsoCost, PixelTerrainKeepsTheStoredRowOrder) {

@@ -57,6 +57,12 @@ using Weights = std::array<double, 5>;
 /// The default weights (the scenario format's example).
 inline constexpr Weights kPaperWeights{0.2, 0.1, 0.3, 0.3, 0.1};
 
+/// What h1 (eq. `NFZ`) counts: the waypoints strictly inside a no-fly zone
+/// (the paper's rule), or those and every segment between two waypoints that
+/// crosses a zone's interior (the strict rule of docs/bench.md: the paper's
+/// text bans the UAV from NFZs, its h1 sees waypoints only).
+enum class NoFlyRule { Waypoints, Segments };
+
 /// One mission space with its terrain and threats.
 struct Scenario {
   std::string name;
@@ -72,6 +78,8 @@ struct Scenario {
   /// Δd of the mission range (eqs. `y_min`, `y_max`), in map units; unset = a
   /// tenth of the start-goal distance (docs/model.md).
   std::optional<double> range_margin;
+  /// `"no_fly_rule"` (our extension, docs/formats.md); the paper's cost model only.
+  NoFlyRule no_fly_rule = NoFlyRule::Waypoints;
   Weights weights = kPaperWeights;
   /// Set when the scenario asks for the SPSO cost model instead of the paper's.
   std::optional<SpsoSettings> spso;
