@@ -146,6 +146,10 @@ def main():
                           ("grid", {"kind": "grid", "origin": [0, 0], "spacing": 1, "cols": 4, "rows": 4,
                                     "heights": list(range(16))})):
         put("scenario", "hand-" + name + ".json", json.dumps(dict(base, terrain=terrain)))
+    grid = {"kind": "grid", "origin": [0, 0], "spacing": 1, "cols": 4, "rows": 4, "heights": list(range(16))}
+    put("scenario", "hand-extensions.json", json.dumps(dict(base, terrain=grid, range_margin=0.5,
+                                                            no_fly_rule="segments")))
+    put("scenario", "hand-bad-no-fly-rule.json", json.dumps(dict(base, terrain=grid, no_fly_rule=["segments"])))
     put("scenario", "deep-nesting.json", "[" * 5000 + "]" * 5000)
     put("scenario", "number-overflow.json", json.dumps(dict(base, terrain={"kind": "perlin", "seed": 1, "layers": [
         {"period": 1, "amplitude": 1}]})).replace('"safe_height": 1', '"safe_height": 1e999'))
