@@ -45,7 +45,7 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
     r.wall_s.push_back(p.time_s);
     r.model_s.push_back(p.model_time_s);
     successes += p.eval.success ? 1 : 0;
-    strict += p.eval.success && p.eval.no_fly_segments == 0 ? 1 : 0;
+    strict += is_strict_success(p.eval) ? 1 : 0;
     if (!p.eval.success) {
       ++r.failures;
       const auto g = p.eval.g.as_array();

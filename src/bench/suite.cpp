@@ -312,7 +312,7 @@ void run_jobs(std::vector<Job>& jobs, int threads, const std::atomic<bool>& stop
       const PlanOutcome o = j.planner->plan(j.cost, plan_run_seed(j.rec.seed), j.budget);
       RunRecord& r = j.rec;
       r.eval = o.eval;
-      r.strict_success = o.eval.success && o.eval.no_fly_segments == 0;
+      r.strict_success = is_strict_success(o.eval);
       r.wall_s = o.wall_s;
       r.model_s = o.model_s;
       r.evaluations = o.evaluations;

@@ -4,6 +4,7 @@
 // is asserted (docs/speed.md: speed goals live in the bench target).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <memory>
 
 #include "evoprog/api/plan.hpp"
@@ -32,7 +33,7 @@ TEST(Latency, CountsWhatTheRunsFailOn) {
     if (p.eval.success) continue;
     ++failures;
     const auto g = p.eval.g.as_array();
-    for (std::size_t k = 0; k < g.size(); ++k) by[k] += g[k] > Constraints::kTolerance ? 1 : 0;
+    for (std::size_t k = 0; k < g.size(); ++k) by[k] += Constraints::is_violated(g[k]) ? 1 : 0;
     // A failure violates something, or the success rule would have passed it.
     EXPECT_GE(p.eval.g.violated(), 1);
   }

@@ -131,12 +131,18 @@ TEST(PaperCost, TurningAngleIsTheAngleToTheGoal) {
   EXPECT_EQ(e.f.turning, 0.0);
 }
 
-TEST(PaperCost, NoFlyZoneCountsTheWaypointsInside) {
+/// Flat ground, start (0, 50) and goal (100, 50) at height 5, one no-fly zone [40, 60] x [40, 60].
+std::shared_ptr<Scenario> zone_scenario() {
   auto s = grid_scenario(flat);
   s->start_z = s->goal_z = 5.0;
   s->start = {0, 50};
   s->goal = {100, 50};
   s->no_fly_zones = {{40, 60, 40, 60}};
+  return s;
+}
+
+TEST(PaperCost, NoFlyZoneCountsTheWaypointsInside) {
+  auto s = zone_scenario();
   PaperCost cost(std::make_shared<const Mission>(s));
   // 101 points one unit apart along y = 50: x = 41..59 are strictly inside.
   const Path3 w = line({0, 50, 5}, {100, 50, 5}, 101);
@@ -152,11 +158,7 @@ TEST(PaperCost, StrictNoFlyRuleCountsTheSegmentsThatCutACorner) {
   // segment (x + y = 82) cuts its corner: the paper's h1 sees nothing, the
   // strict rule (scenario "no_fly_rule": "segments") counts the segment and
   // fails the path.
-  auto s = grid_scenario(flat);
-  s->start_z = s->goal_z = 5.0;
-  s->start = {0, 50};
-  s->goal = {100, 50};
-  s->no_fly_zones = {{40, 60, 40, 60}};
+  auto s = zone_scenario();
   Path3 w(4);
   w.set(0, {0, 50, 5});
   w.set(1, {30, 52, 5});

@@ -25,6 +25,16 @@ std::string error_of(const std::string& path) {
   return "";
 }
 
+/// scenario_from_json(j, "mem.json") refuses j with a message that contains `message`.
+void expect_refused(const nlohmann::json& j, const std::string& message) {
+  try {
+    scenario_from_json(j, "mem.json", "");
+    ADD_FAILURE() << "accepted a scenario that should fail with '" << message << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioIo, EveryBrokenSampleNamesFileAndField) {
   const std::vector<std::pair<std::string, std::string>> expect = {
       {"format-2.json", "format: 2 is not a supported format"},
@@ -96,12 +106,7 @@ TEST(ScenarioIo, RangeMarginSetsTheMissionRangesDeltaD) {
   EXPECT_EQ(scenario_to_json(*wide).at("range_margin"), 25.0);
   for (const nlohmann::json& bad : {nlohmann::json(0), nlohmann::json(-3), nlohmann::json("wide")}) {
     j["range_margin"] = bad;
-    try {
-      scenario_from_json(j, "mem.json", "");
-      ADD_FAILURE() << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("mem.json: range_margin"), std::string::npos) << e.what();
-    }
+    expect_refused(j, "mem.json: range_margin");
   }
 }
 
@@ -119,12 +124,7 @@ TEST(ScenarioIo, NoFlyRuleIsReadWrittenAndChecked) {
   EXPECT_EQ(scenario_to_json(strict).at("no_fly_rule"), "segments");
   for (const nlohmann::json& bad : {nlohmann::json("edges"), nlohmann::json(1), nlohmann::json(true)}) {
     j["no_fly_rule"] = bad;
-    try {
-      scenario_from_json(j, "mem.json", "");
-      ADD_FAILURE() << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("mem.json: no_fly_rule: unknown rule"), std::string::npos) << e.what();
-    }
+    expect_refused(j, "mem.json: no_fly_rule: unknown rule");
   }
 }
 

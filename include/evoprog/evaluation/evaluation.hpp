@@ -57,6 +57,10 @@ struct Evaluation {
 /// Paper section V.B: at most one constraint violated, and by at most 0.1.
 bool is_success(const Constraints& g);
 
+/// The strict rule of the suites (docs/bench.md): a success whose path also
+/// crosses no no-fly zone with a segment (the paper's h1 sees waypoints only).
+inline bool is_strict_success(const Evaluation& e) { return e.success && e.no_fly_segments == 0; }
+
 /// The user-facing order of paths: a success beats a failure; among
 /// successes the lower fitness wins; among failures the smaller total
 /// violation, then the lower fitness. (Defined with the engine that uses it
