@@ -62,6 +62,29 @@ TEST(Calibration, MeasuresPositiveRates) {
   EXPECT_GT(c.planner_operator_s, 0);
 }
 
+TEST(Calibration, FitsTheScalesThatExplainTheRuns) {
+  // Runs whose wall time is exactly 0.7·E + 1.3·O give back 0.7 and 1.3.
+  std::vector<CalibrationRun> runs;
+  for (int i = 1; i <= 8; ++i) {
+    const double e = 1e-3 * i, o = 1e-3 * (9 - i) * (i % 3 + 1);
+    runs.push_back({0.7 * e + 1.3 * o, e, o});
+  }
+  const ModelRates s = fit_scales(runs);
+  EXPECT_NEAR(s.evaluation_scale, 0.7, 1e-9);
+  EXPECT_NEAR(s.operator_scale, 1.3, 1e-9);
+  // In relative error: a run ten times longer weighs as much as a short one,
+  // so one run 20 % slow moves the fit by a few percent, not to itself.
+  runs.push_back({10 * 1.2 * (0.7 * 1e-3 + 1.3 * 1e-3), 10e-3, 10e-3});
+  const ModelRates t = fit_scales(runs);
+  EXPECT_NEAR(t.evaluation_scale, 0.7, 0.1);
+  EXPECT_NEAR(t.operator_scale, 1.3, 0.1);
+  // Runs without operator work cannot tell the two apart: one scale for both.
+  const ModelRates one = fit_scales({{2e-3, 1e-3, 0}, {4e-3, 2e-3, 0}});
+  EXPECT_DOUBLE_EQ(one.evaluation_scale, 2.0);
+  EXPECT_DOUBLE_EQ(one.operator_scale, 2.0);
+  EXPECT_EQ(fit_scales({}), ModelRates{});
+}
+
 TEST(Calibration, RecordedInThePlannerFileAndReadBack) {
   const PlannerFile p = calibrated_file();
   const nlohmann::json j = planner_file_to_json(p);

@@ -19,24 +19,34 @@ struct Calibration {
   double reference_evaluation_s = 0;   ///< its reference time (Problem::reference_evaluation_s and path work)
   int waypoints = 0;                   ///< m of the first mission timed
   std::vector<std::string> scenarios;  ///< the scenarios of the missions timed (the default scenario without missions)
-  double planner_s = 0;                ///< the reference planner runs, wall time
+  double planner_s = 0;                ///< the timed planner runs, wall time
   long planner_evaluations = 0;
   double planner_operator_s = 0;  ///< their operator work's reference time (ModelWork::reference_s)
 };
 
-/// Measures on this machine, in about 0.2 s, in 9 rounds of paired measures:
-/// a block of decode + smooth + evaluate calls on each of up to four of
-/// `missions` (evenly spaced; the default scenario when none is given), then
-/// one run of the on-board GA and of a 200-individual planner on the first
-/// of them. evaluation_scale is the median over the rounds of the blocks'
-/// wall time over their reference time; operator_scale the planners' wall
-/// time beyond their evaluations (at that round's scale) over the reference
-/// time of their operator work, the median over the rounds of the dearer
-/// planner. Timing the missions that will be evolved matters on a CPU that
-/// prices the model's terms in other proportions than the reference
-/// (docs/speed.md "On a CPU without AVX-512": one evaluation's
-/// wall/reference ran from 0.93 on maps with 30 threats to 1.42 without any);
-/// pairing the measures in time, on a VM whose speed moves within a second.
+/// One timed planner run: its wall time and the two parts of its model time
+/// at the reference rates (Planner::evaluation_model_s, ModelWork::reference_s).
+struct CalibrationRun {
+  double wall, evaluations, operators;
+};
+
+/// The scales (e, o) that make e·E + o·O closest to the wall time W in
+/// relative error over the runs: min Σ ((e·E + o·O) / W − 1)², from the 2 × 2
+/// normal equations. Runs too few or too alike for a positive solution give
+/// one scale for both (the same fit with e = o).
+ModelRates fit_scales(const std::vector<CalibrationRun>& runs);
+
+/// Measures on this machine, in about half a second on a Zen 5: planner
+/// runs of 16 fixed random genomes, each on one of up to four of `missions`
+/// in turn (evenly spaced; the default scenario when none is given), under
+/// the model clock to 10 ms of model time at the reference rates; then the
+/// evaluation and operator scales that fit their wall times best in relative
+/// error (least squares over the runs). Random genomes take every operator
+/// slot, population size and smoother in the proportions EP breeds from;
+/// timing the missions that will be evolved matters on a CPU that prices the
+/// model's terms in other proportions than the reference (docs/speed.md "On
+/// a CPU without AVX-512": one evaluation's wall/reference ran from 0.93 on
+/// maps with 30 threats to 1.42 without any). Each scale is at least 0.1.
 Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missions = {});
 
 }  // namespace evoprog
