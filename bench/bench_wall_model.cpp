@@ -61,6 +61,7 @@ void BM_WallVsModel(benchmark::State& state) {
     opt.rates = calibrate().rates;
     state.counters["evaluation_scale"] = opt.rates.evaluation_scale;
     state.counters["operator_scale"] = opt.rates.operator_scale;
+    state.counters["call_scale"] = opt.rates.call();
   }
   for (auto _ : state) rows = wall_model_sweep(missions, opt);
   std::vector<double> ratios;

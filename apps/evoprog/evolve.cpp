@@ -307,9 +307,11 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
                time_mode_name(opt.time), ctx.size);
     if (!opt.fixed.empty()) fmt::print("fixed        {}\n", fixed_fields_text(opt.fixed));
     if (a.calibrate)
-      fmt::print("calibrated   evaluations x{:.2f}, operators x{:.2f} of the reference (timed on {})\n",
-                 opt.model_rates.evaluation_scale, opt.model_rates.operator_scale,
-                 fmt::join(calibration.scenarios, ", "));
+      fmt::print(
+          "calibrated   evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference (timed on "
+          "{})\n",
+          opt.model_rates.evaluation_scale, opt.model_rates.call(), opt.model_rates.operator_scale,
+          fmt::join(calibration.scenarios, ", "));
     std::fflush(stdout);
   }
 

@@ -47,14 +47,14 @@ int main(int argc, char** argv) {
   std::vector<std::shared_ptr<const CostModel>> maps;
   for (const auto& n : names)
     maps.push_back(make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(map_named(n)))));
-  fmt::print("round,map,sites,zones,m,wall_ns,reference_ns,evaluation_scale,operator_scale\n");
+  fmt::print("round,map,sites,zones,m,wall_ns,reference_ns,evaluation_scale,operator_scale,call_scale\n");
   for (int round = 0; round < rounds; ++round)
     for (const auto& cost : maps) {
       const Scenario& sc = cost->mission().scenario();
       const Calibration c = calibrate({cost});
-      fmt::print("{},{},{},{},{},{:.1f},{:.1f},{:.3f},{:.3f}\n", round, sc.name, sc.radars.size() + sc.missiles.size(),
-                 sc.no_fly_zones.size(), c.waypoints, c.evaluation_s * 1e9, c.reference_evaluation_s * 1e9,
-                 c.rates.evaluation_scale, c.rates.operator_scale);
+      fmt::print("{},{},{},{},{},{:.1f},{:.1f},{:.3f},{:.3f},{:.3f}\n", round, sc.name,
+                 sc.radars.size() + sc.missiles.size(), sc.no_fly_zones.size(), c.waypoints, c.evaluation_s * 1e9,
+                 c.reference_evaluation_s * 1e9, c.rates.evaluation_scale, c.rates.operator_scale, c.rates.call());
       std::fflush(stdout);
     }
 }

@@ -283,7 +283,7 @@ def test_evolve_small_with_progress(tmp_path):
 
 def test_evolve_calibrate_records_this_machines_rates(tmp_path):
     # As `evoprog evolve --calibrate`: the rates measured on the missions go into planner.json;
-    # without it they are the reference's, 1 and 1.
+    # without it they are the reference's, 1 and 1 (and the evaluations' fixed part at theirs).
     def rates(calibrate):
         e = evoprog.evolve(bowl_scenario(), generations=1, cluster=3, repeats=1, final_repeats=1,
                            final_candidates=1, final_race=0, resample_top=0, threads=1, calibrate=calibrate)
@@ -291,10 +291,11 @@ def test_evolve_calibrate_records_this_machines_rates(tmp_path):
         e.save(f)
         return json.loads(f.read_text())["options"]["model_rates"]
 
-    assert rates(False) == {"evaluation_scale": 1.0, "operator_scale": 1.0}
+    reference = {"evaluation_scale": 1.0, "operator_scale": 1.0, "call_scale": 1.0}
+    assert rates(False) == reference
     measured = rates(True)
-    assert measured["evaluation_scale"] > 0 and measured["operator_scale"] >= 0.1
-    assert measured != {"evaluation_scale": 1.0, "operator_scale": 1.0}
+    assert measured["evaluation_scale"] > 0 and measured["operator_scale"] >= 0.1 and measured["call_scale"] > 0
+    assert measured != reference
 
 
 def test_evolve_stops_when_progress_says_so():

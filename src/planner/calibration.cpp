@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "evoprog/operators/init.hpp"
@@ -20,25 +21,61 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 }  // namespace
 
-ModelRates fit_scales(const std::vector<CalibrationRun>& runs) {
-  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0, one_num = 0, one_den = 0;
+namespace {
+
+/// Solves A x = b for a symmetric positive 3 × 3 (or, with k = 2, 2 × 2) A by
+/// Gaussian elimination; false when A is singular to working precision.
+bool solve(int k, double A[3][3], double b[3], double x[3]) {
+  for (int i = 0; i < k; ++i) {
+    if (!(A[i][i] > 1e-12 * std::abs(A[0][0]))) return false;
+    for (int r = i + 1; r < k; ++r) {
+      const double f = A[r][i] / A[i][i];
+      for (int c = i; c < k; ++c) A[r][c] -= f * A[i][c];
+      b[r] -= f * b[i];
+    }
+  }
+  for (int i = k - 1; i >= 0; --i) {
+    double v = b[i];
+    for (int c = i + 1; c < k; ++c) v -= A[i][c] * x[c];
+    x[i] = v / A[i][i];
+  }
+  return true;
+}
+
+/// The least-squares fit of Σ x_j·a_j / W ≈ 1 over the runs for the first k
+/// of the columns a = (E − C, O, C), or with k = 2 and `merged` (E, O).
+bool fit(const std::vector<CalibrationRun>& runs, int k, bool merged, double x[3]) {
+  double A[3][3] = {}, b[3] = {};
   for (const CalibrationRun& r : runs) {
-    if (r.wall <= 0) continue;
-    const double x = r.evaluations / r.wall, y = r.operators / r.wall;
-    a11 += x * x, a12 += x * y, a22 += y * y, b1 += x, b2 += y;
-    one_num += x + y, one_den += (x + y) * (x + y);
+    if (!(r.wall > 0)) continue;
+    const double col[3] = {(merged ? r.evaluations : r.evaluations - r.calls) / r.wall, r.operators / r.wall,
+                           r.calls / r.wall};
+    for (int i = 0; i < k; ++i) {
+      b[i] += col[i];
+      for (int j = 0; j < k; ++j) A[i][j] += col[i] * col[j];
+    }
   }
-  const double det = a11 * a22 - a12 * a12;
-  ModelRates s{0, 0};
-  if (det > 1e-9 * a11 * a22) {
-    s.evaluation_scale = (b1 * a22 - b2 * a12) / det;
-    s.operator_scale = (a11 * b2 - a12 * b1) / det;
-  }
-  if (!(s.evaluation_scale > 0 && s.operator_scale > 0)) {
-    const double one = one_den > 0 ? one_num / one_den : 1.0;
-    s = {one, one};
-  }
-  return s;
+  if (!solve(k, A, b, x)) return false;
+  for (int i = 0; i < k; ++i)
+    if (!(x[i] > 0)) return false;
+  return true;
+}
+
+}  // namespace
+
+ModelRates fit_scales(const std::vector<CalibrationRun>& runs) {
+  double x[3] = {0, 0, 0};
+  if (fit(runs, 3, false, x)) return {x[0], x[1], x[2]};
+  if (fit(runs, 2, true, x)) return {x[0], x[1]};
+  // One scale for all: min Σ (s·M / W − 1)², M = E + O.
+  double num = 0, den = 0;
+  for (const CalibrationRun& r : runs)
+    if (r.wall > 0) {
+      const double q = (r.evaluations + r.operators) / r.wall;
+      num += q, den += q * q;
+    }
+  const double one = den > 0 ? num / den : 1.0;
+  return {one, one};
 }
 
 Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missions) {
@@ -57,7 +94,7 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
   // GA's layout, 64 heuristic paths each, their path-dependent work included
   // (what `evolve` prints beside the scales).
   const PlannerSpec ga = onboard_ga_spec();
-  double reference = 0;
+  double reference = 0, calls = 0;
   for (const auto& cost : timed) {
     const Mission& ms = cost->mission();
     const Problem problem(cost, control_point_count(ga, ms.length() / ms.unit()), ga.smoother);
@@ -73,14 +110,16 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
       problem.evaluate(g, ws, e);
     }
     reference += problem.reference_evaluation_s() + problem.reference_work_s(ws.work) / kPaths;
+    calls += problem.reference_call_s();
   }
   c.reference_evaluation_s = reference / static_cast<double>(timed.size());
+  c.reference_call_s = calls / static_cast<double>(timed.size());
 
   // The scales: planner runs of kGenomes fixed random genomes (a draw of
   // their own, not BM_WallVsModel's, which checks the result), each on one
   // of the missions in turn, under the model clock to 10 ms of model time at
-  // the reference rates, one untimed run first; then the two scales fitted to
-  // their wall times (fit_scales). Random genomes price the work the way the
+  // the reference rates, one untimed run first; then the three scales fitted
+  // to their wall times (fit_scales). Random genomes price the work the way the
   // genomes EP breeds do: every operator slot, population size and smoother
   // (docs/speed.md "The calibration fitted to planner runs": the earlier
   // measure, blocks of evaluations and two GA runs, put the operators at
@@ -103,17 +142,19 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
       p.run();
       const double w = since(t0);
       if (r == 0) continue;  // the untimed first run
-      runs.push_back({w, p.evaluation_model_s(), p.model_work().reference_s()});
+      runs.push_back({w, p.evaluation_model_s(), p.call_model_s(), p.model_work().reference_s()});
       c.planner_s += w;
       c.planner_evaluations += p.evaluations();
       c.planner_operator_s += p.model_work().reference_s();
     }
   }
   c.rates = fit_scales(runs);
-  // Neither part below a tenth of the reference (timer noise on a fast machine).
+  // No part below a tenth of the reference (timer noise on a fast machine).
   c.rates.evaluation_scale = std::max(c.rates.evaluation_scale, 0.1);
   c.rates.operator_scale = std::max(c.rates.operator_scale, 0.1);
-  c.evaluation_s = c.rates.evaluation_scale * c.reference_evaluation_s;
+  if (c.rates.call_scale > 0) c.rates.call_scale = std::max(c.rates.call_scale, 0.1);
+  c.evaluation_s =
+      c.rates.evaluation_scale * (c.reference_evaluation_s - c.reference_call_s) + c.rates.call() * c.reference_call_s;
   return c;
 }
 

@@ -46,7 +46,9 @@ json options_to_json(const ProgrammerOptions& o) {
             {"planner_max_evaluations", o.planner_limit.max_evaluations},
             {"planner_max_seconds", o.planner_limit.max_seconds},
             {"model_rates",
-             {{"evaluation_scale", o.model_rates.evaluation_scale}, {"operator_scale", o.model_rates.operator_scale}}}};
+             {{"evaluation_scale", o.model_rates.evaluation_scale},
+              {"operator_scale", o.model_rates.operator_scale},
+              {"call_scale", o.model_rates.call()}}}};
   // Written only when fields were held (`--fix`), so earlier files read the same.
   if (!o.fixed.empty()) j["fixed_fields"] = {genome_to_hex(o.fixed.mask), genome_to_hex(o.fixed.bits)};
   return j;
@@ -186,6 +188,13 @@ ProgrammerOptions read_options(const Reader& r) {
              fmt::format("{} {} and {} {}: the first must be positive, the second not negative", first, a, second, b));
     o.model_rates.evaluation_scale = legacy ? a / 20e-9 : a;
     o.model_rates.operator_scale = legacy ? b / 2e-9 : b;
+    // Files written before the fixed part had a scale of its own: that of the
+    // rest of the evaluation (0), which is the model time they were evolved under.
+    if (m.has("call_scale")) {
+      const double c = m.number("call_scale");
+      if (!(c > 0)) m.fail("call_scale", fmt::format("call_scale {}: must be positive", c));
+      o.model_rates.call_scale = c;
+    }
   }
   return o;
 }

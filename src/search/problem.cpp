@@ -37,8 +37,7 @@ Problem::Problem(std::shared_ptr<const CostModel> cost, int n, SmootherKind smoo
   const SmootherKind kind = cost_->required_smoother().value_or(smoother);
   if (kind == SmootherKind::Polyline) layout_.m = layout_.n + 2;
   smoother_ = shared_smoother(kind, layout_.n + 2, layout_.m);
-  reference_evaluation_s_ = kEvaluationOverheadS + 2e-9 * layout_.n +
-                            reference_smooth_s(kind, layout_.n + 2, layout_.m) +
+  reference_evaluation_s_ = reference_call_s() + reference_smooth_s(kind, layout_.n + 2, layout_.m) +
                             cost_->reference_evaluation_s(layout_.m);
 }
 

@@ -23,7 +23,7 @@ PlannerFile calibrated_file() {
   PlannerFile p;
   p.genome = 0x0620850534000000ULL;
   p.onboard = p.genome;
-  p.options.model_rates = {1.75, 3.625};
+  p.options.model_rates = {1.75, 3.625, 2.5};
   p.version = "test";
   p.missions = 1;
   p.generations = 1;
@@ -57,31 +57,47 @@ TEST(Calibration, MeasuresPositiveRates) {
   EXPECT_GT(c.reference_evaluation_s, 0);
   EXPECT_GT(c.rates.evaluation_scale, 0);
   EXPECT_GE(c.rates.operator_scale, 0.1);
-  EXPECT_DOUBLE_EQ(c.rates.evaluation_scale * c.reference_evaluation_s, c.evaluation_s);
+  EXPECT_GT(c.rates.call(), 0);
+  EXPECT_GT(c.reference_call_s, 0);
+  EXPECT_LT(c.reference_call_s, c.reference_evaluation_s);
+  EXPECT_DOUBLE_EQ(
+      c.rates.evaluation_scale * (c.reference_evaluation_s - c.reference_call_s) + c.rates.call() * c.reference_call_s,
+      c.evaluation_s);
   EXPECT_GT(c.planner_evaluations, 0);
   EXPECT_GT(c.planner_operator_s, 0);
 }
 
 TEST(Calibration, FitsTheScalesThatExplainTheRuns) {
-  // Runs whose wall time is exactly 0.7·E + 1.3·O give back 0.7 and 1.3.
+  // Runs whose wall time is exactly 0.7·(E − C) + 2.5·C + 1.3·O give back
+  // 0.7, 2.5 and 1.3 (C of 3-30 % of E, as from small to large paths).
   std::vector<CalibrationRun> runs;
   for (int i = 1; i <= 8; ++i) {
-    const double e = 1e-3 * i, o = 1e-3 * (9 - i) * (i % 3 + 1);
-    runs.push_back({0.7 * e + 1.3 * o, e, o});
+    const double e = 1e-3 * i, c = e * (0.03 + 0.04 * ((i * 5) % 8)), o = 1e-3 * (9 - i) * (i % 3 + 1);
+    runs.push_back({0.7 * (e - c) + 2.5 * c + 1.3 * o, e, c, o});
   }
   const ModelRates s = fit_scales(runs);
   EXPECT_NEAR(s.evaluation_scale, 0.7, 1e-9);
+  EXPECT_NEAR(s.call_scale, 2.5, 1e-9);
   EXPECT_NEAR(s.operator_scale, 1.3, 1e-9);
   // In relative error: a run ten times longer weighs as much as a short one,
   // so one run 20 % slow moves the fit by a few percent, not to itself.
-  runs.push_back({10 * 1.2 * (0.7 * 1e-3 + 1.3 * 1e-3), 10e-3, 10e-3});
+  runs.push_back({10 * 1.2 * (0.7 * 0.9e-3 + 2.5 * 0.1e-3 + 1.3 * 1e-3), 10e-3, 1e-3, 10e-3});
   const ModelRates t = fit_scales(runs);
   EXPECT_NEAR(t.evaluation_scale, 0.7, 0.1);
   EXPECT_NEAR(t.operator_scale, 1.3, 0.1);
-  // Runs without operator work cannot tell the two apart: one scale for both.
-  const ModelRates one = fit_scales({{2e-3, 1e-3, 0}, {4e-3, 2e-3, 0}});
+  // Runs whose fixed part is the same share of every evaluation cannot tell
+  // it from the rest: two scales, the fixed part at the evaluations'.
+  const ModelRates two =
+      fit_scales({{0.7 * 1e-3 + 1.3 * 2e-3, 1e-3, 1e-4, 2e-3}, {0.7 * 3e-3 + 1.3 * 1e-3, 3e-3, 3e-4, 1e-3}});
+  EXPECT_NEAR(two.evaluation_scale, 0.7, 1e-9);
+  EXPECT_NEAR(two.operator_scale, 1.3, 1e-9);
+  EXPECT_DOUBLE_EQ(two.call(), two.evaluation_scale);
+  EXPECT_EQ(two.call_scale, 0);
+  // Runs without operator work cannot tell the evaluations from it: one scale.
+  const ModelRates one = fit_scales({{2e-3, 1e-3, 1e-4, 0}, {4e-3, 2e-3, 2e-4, 0}});
   EXPECT_DOUBLE_EQ(one.evaluation_scale, 2.0);
   EXPECT_DOUBLE_EQ(one.operator_scale, 2.0);
+  EXPECT_DOUBLE_EQ(one.call(), 2.0);
   EXPECT_EQ(fit_scales({}), ModelRates{});
 }
 
@@ -91,6 +107,16 @@ TEST(Calibration, RecordedInThePlannerFileAndReadBack) {
   ASSERT_TRUE(j.at("options").contains("model_rates"));
   const PlannerFile q = planner_file_from_json(j, "test.json");
   EXPECT_EQ(q.options.model_rates, p.options.model_rates);
+  EXPECT_DOUBLE_EQ(j["options"]["model_rates"]["call_scale"].get<double>(), 2.5);
+  // A file of two scales prices the fixed part at the evaluations' scale: the
+  // model time it was evolved under.
+  nlohmann::json two = j;
+  two["options"]["model_rates"].erase("call_scale");
+  const ModelRates tr = planner_file_from_json(two, "two.json").options.model_rates;
+  EXPECT_DOUBLE_EQ(tr.call(), tr.evaluation_scale);
+  nlohmann::json three = j;
+  three["options"]["model_rates"]["call_scale"] = 0;
+  EXPECT_THROW(planner_file_from_json(three, "zero.json"), InputError);
 
   // A file written before the calibration reads as the reference rates.
   nlohmann::json old = j;
@@ -131,6 +157,15 @@ TEST(Calibration, ModelTimeFollowsTheRates) {
   b.run();
   EXPECT_EQ(a.best().genes, b.best().genes);
   EXPECT_DOUBLE_EQ(b.model_time_s(), 2 * a.model_time_s());
+  // The evaluations' fixed part at a scale of its own; at the evaluations'
+  // scale the model time is the two-scale one to the bit.
+  Planner c(spec, cost, 4, ClockKind::Model, ending);
+  c.set_model_rates({1, 1, 3});
+  c.run();
+  EXPECT_GT(c.call_model_s(), 0);
+  EXPECT_LT(c.call_model_s(), c.evaluation_model_s());
+  EXPECT_NEAR(c.model_time_s(), a.model_time_s() + 2 * a.call_model_s(), 1e-12);
+  EXPECT_EQ((ModelRates{2, 2}).call(), 2);
 }
 
 TEST(Calibration, TheWallModelSweepRunsUnderItsRates) {

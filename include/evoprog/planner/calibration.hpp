@@ -17,6 +17,7 @@ struct Calibration {
   ModelRates rates;                    ///< this machine's evaluation and operator work over the reference's
   double evaluation_s = 0;             ///< one evaluation (smoother included), over the missions timed
   double reference_evaluation_s = 0;   ///< its reference time (Problem::reference_evaluation_s and path work)
+  double reference_call_s = 0;         ///< the fixed part of that (Problem::reference_call_s)
   int waypoints = 0;                   ///< m of the first mission timed
   std::vector<std::string> scenarios;  ///< the scenarios of the missions timed (the default scenario without missions)
   double planner_s = 0;                ///< the timed planner runs, wall time
@@ -24,24 +25,27 @@ struct Calibration {
   double planner_operator_s = 0;  ///< their operator work's reference time (ModelWork::reference_s)
 };
 
-/// One timed planner run: its wall time and the two parts of its model time
-/// at the reference rates (Planner::evaluation_model_s, ModelWork::reference_s).
+/// One timed planner run: its wall time and the parts of its model time at
+/// the reference rates: the evaluations' (Planner::evaluation_model_s), the
+/// fixed part of it (Planner::call_model_s) and the operators'
+/// (ModelWork::reference_s).
 struct CalibrationRun {
-  double wall, evaluations, operators;
+  double wall, evaluations, calls, operators;
 };
 
-/// The scales (e, o) that make e·E + o·O closest to the wall time W in
-/// relative error over the runs: min Σ ((e·E + o·O) / W − 1)², from the 2 × 2
-/// normal equations. Runs too few or too alike for a positive solution give
-/// one scale for both (the same fit with e = o).
+/// The scales that make e·(E − C) + c·C + o·O closest to the wall time W in
+/// relative error over the runs: min Σ ((e·(E − C) + c·C + o·O) / W − 1)², from
+/// the normal equations. Runs that cannot tell the fixed part from the rest
+/// (no positive solution) give c = e and the same fit in two scales; runs that
+/// cannot tell the evaluations from the operators give one scale for all.
 ModelRates fit_scales(const std::vector<CalibrationRun>& runs);
 
 /// Measures on this machine, in about half a second on a Zen 5: planner
 /// runs of 16 fixed random genomes, each on one of up to four of `missions`
 /// in turn (evenly spaced; the default scenario when none is given), under
 /// the model clock to 10 ms of model time at the reference rates; then the
-/// evaluation and operator scales that fit their wall times best in relative
-/// error (least squares over the runs). Random genomes take every operator
+/// evaluation, fixed-part and operator scales that fit their wall times best
+/// in relative error (fit_scales). Random genomes take every operator
 /// slot, population size and smoother in the proportions EP breeds from;
 /// timing the missions that will be evolved matters on a CPU that prices the
 /// model's terms in other proportions than the reference (docs/speed.md "On

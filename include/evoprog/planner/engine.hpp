@@ -81,12 +81,23 @@ struct ModelWork {
 
 /// How this machine's speed relates to the reference machine's: model time =
 /// evaluations × reference_evaluation_s × evaluation_scale + ModelWork's
-/// reference_s × operator_scale. 1 and 1 is the reference; calibrate()
+/// reference_s × operator_scale, with the evaluations' fixed part
+/// (reference_call_s) at call_scale instead when that differs. 1 and 1 is the reference; calibrate()
 /// (planner/calibration.hpp) measures both on a machine.
 struct ModelRates {
   double evaluation_scale = 1;
   double operator_scale = 1;
-  friend bool operator==(const ModelRates&, const ModelRates&) = default;
+  /// The fixed part of each evaluation (Problem::reference_call_s), which
+  /// costs other proportions than its size-dependent rest on some CPUs
+  /// (docs/speed.md "The calibration fitted to planner runs"); 0 = the same
+  /// as evaluation_scale, and then model time is evaluation_scale · E +
+  /// operator_scale · O to the bit, as before the field existed.
+  double call_scale = 0;
+  double call() const { return call_scale > 0 ? call_scale : evaluation_scale; }
+  /// Equal when they give every run the same model time (call_scale 0 is evaluation_scale).
+  friend bool operator==(const ModelRates& a, const ModelRates& b) {
+    return a.evaluation_scale == b.evaluation_scale && a.operator_scale == b.operator_scale && a.call() == b.call();
+  }
 };
 
 /// What an observer sees after each generation.
@@ -152,6 +163,8 @@ class Planner {
   /// The evaluations' part of model time at the reference rates (before
   /// ModelRates::evaluation_scale): their reference_evaluation_s and their path work.
   double evaluation_model_s() const;
+  /// The evaluations' fixed part of it: evaluations × Problem::reference_call_s.
+  double call_model_s() const;
   /// The evaluations' path-dependent work so far (Evaluation::work summed).
   const PathWork& path_work() const { return ws_.work; }
   /// The operator work counted so far (model time beyond the evaluations).

@@ -50,6 +50,9 @@ class Problem {
   /// the cost model's reference_evaluation_s.
   /// The model time of one evaluation (docs/programmer.md "Time").
   double reference_evaluation_s() const { return reference_evaluation_s_; }
+  /// The part of it that does not grow with the waypoints: kEvaluationOverheadS
+  /// and decoding (ModelRates::call_scale prices it).
+  double reference_call_s() const { return kEvaluationOverheadS + 2e-9 * layout_.n; }
   /// Reference time of path-dependent work (CostModel::reference_work_s).
   double reference_work_s(const PathWork& w) const { return cost_->reference_work_s(w); }
 
