@@ -85,7 +85,8 @@ struct EvolveArgs {
   std::string view;  ///< --view FILE.html (docs/view.md)
   int checkpoint_every = 1;
   bool resume = false, quiet = false;
-  bool calibrate = false;  ///< --calibrate: measure this machine's model rates at start
+  bool calibrate = false;   ///< --calibrate: measure this machine's model rates at start
+  std::string model_rates;  ///< --model-rates FILE: the rates `evoprog calibrate` measured (on another machine)
 };
 
 /// Adds the evolution flags to `evolve` or `adapt` (adapt: one optional
@@ -100,5 +101,8 @@ void add_bench_spso(CLI::App& bench);
 void add_tune(CLI::App& app);
 /// Adds `bench latency` to the `bench` command (bench_latency.cpp); it runs from its callback.
 void add_bench_latency(CLI::App& bench);
+/// Adds `calibrate` (evolve.cpp: this machine's rates of model time into a
+/// rates file, for `evolve --model-rates`); it runs from its callback.
+void add_calibrate(CLI::App& app);
 
 }  // namespace evoprog::cli

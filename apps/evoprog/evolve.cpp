@@ -255,9 +255,14 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
   sub.add_option("--checkpoint-every", a.checkpoint_every, "Save the state every K generations (and at the end)")
       ->capture_default_str();
   sub.add_flag("--resume", a.resume, "Continue from --checkpoint FILE");
-  sub.add_flag("--calibrate", a.calibrate,
-               "Measure once, on the missions to evolve, what an evaluation and operator work cost on this machine "
-               "and use it as the model time (written into planner.json; one process only)");
+  auto* calibrate =
+      sub.add_flag("--calibrate", a.calibrate,
+                   "Measure once, on the missions to evolve, what an evaluation and operator work cost on this "
+                   "machine and use it as the model time (written into planner.json; one process only)");
+  sub.add_option("--model-rates", a.model_rates,
+                 "Use the rates of model time in this file (written by `evoprog calibrate`, e.g. on the machine that "
+                 "will fly the planner): the same genome from the same seed and rates")
+      ->excludes(calibrate);
   sub.add_flag("-q,--quiet", a.quiet, "Print only the result");
 }
 
@@ -288,6 +293,7 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
     calibration = calibrate(req.missions.costs);
     opt.model_rates = calibration.rates;
   }
+  if (!a.model_rates.empty()) opt.model_rates = load_rates_file(a.model_rates).rates;
   req.options = opt;
   req.threads = a.threads;
   req.cluster = ctx;
@@ -312,6 +318,10 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
           "{})\n",
           opt.model_rates.evaluation_scale, opt.model_rates.call(), opt.model_rates.operator_scale,
           fmt::join(calibration.scenarios, ", "));
+    if (!a.model_rates.empty())
+      fmt::print(
+          "model rates  evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference (from {})\n",
+          opt.model_rates.evaluation_scale, opt.model_rates.call(), opt.model_rates.operator_scale, a.model_rates);
     std::fflush(stdout);
   }
 
@@ -406,6 +416,49 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
     fmt::print("wrote        {}\n", list);
   }
   return 0;
+}
+
+void add_calibrate(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> scenarios, presets;
+    std::string preset_seeds, output;
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  auto* sub = app.add_subcommand(
+      "calibrate",
+      "Measure this machine's rates of model time on the scenarios and write them for `evolve --model-rates`");
+  sub->add_option("scenario", a->scenarios, "Scenario files (format 1); the built-in default without");
+  sub->add_option("--preset", a->presets, "Generate the scenarios from this preset; may be repeated");
+  sub->add_option("--preset-seeds", a->preset_seeds, "Seeds of each preset, A-B (e.g. 1-50); default 1");
+  sub->add_option("-o,--output", a->output, "Write the rates here (JSON, docs/formats.md \"Rates file\")");
+  sub->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
+  // Runs from its parse callback, as `bench latency`: errors leave as CLI11's
+  // RuntimeError with main's exit codes (1 input, 2 configuration).
+  sub->callback([a] {
+    int code = 0;
+    try {
+      check_output_folder(a->output, "--output");
+      std::vector<std::shared_ptr<const CostModel>> costs;
+      if (!a->scenarios.empty() || !a->presets.empty())
+        costs = build_missions(a->scenarios, a->presets, a->preset_seeds, 1, 1).costs;
+      const Calibration c = calibrate(costs);
+      if (!a->output.empty()) save_rates_file({c.rates, c.scenarios, EVOPROG_VERSION}, a->output);
+      if (!a->quiet) {
+        fmt::print("calibrated   evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference\n",
+                   c.rates.evaluation_scale, c.rates.call(), c.rates.operator_scale);
+        fmt::print("timed on     {} ({:.2f} s of planner runs)\n", fmt::join(c.scenarios, ", "), c.planner_s);
+        if (!a->output.empty()) fmt::print("wrote        {}\n", a->output);
+      }
+    } catch (const InputError& e) {
+      fmt::print(stderr, "evoprog: error: {}\n", e.what());
+      code = 1;
+    } catch (const Error& e) {
+      fmt::print(stderr, "evoprog: error: {}\n", e.what());
+      code = 2;
+    }
+    throw CLI::RuntimeError(code);
+  });
 }
 
 }  // namespace evoprog::cli

@@ -315,6 +315,7 @@ int main(int argc, char** argv) {
   ev::cli::add_bench_spso(*bench.app);
   ev::cli::add_tune(app);
   ev::cli::add_bench_latency(*bench.app);
+  ev::cli::add_calibrate(app);
 
   try {
     app.parse(argc, argv);

@@ -25,6 +25,10 @@ TimeMode parse_time_mode(const std::string& text, const std::string& what) {
   throw ConfigError(fmt::format("{} {}: unknown time mode (use model or measured)", what, text));
 }
 
+json model_rates_to_json(const ModelRates& r) {
+  return {{"evaluation_scale", r.evaluation_scale}, {"operator_scale", r.operator_scale}, {"call_scale", r.call()}};
+}
+
 json options_to_json(const ProgrammerOptions& o) {
   json j = {{"cluster", o.cluster},
             {"generations", o.generations},
@@ -45,10 +49,7 @@ json options_to_json(const ProgrammerOptions& o) {
             {"later_stage", o.later_stage},
             {"planner_max_evaluations", o.planner_limit.max_evaluations},
             {"planner_max_seconds", o.planner_limit.max_seconds},
-            {"model_rates",
-             {{"evaluation_scale", o.model_rates.evaluation_scale},
-              {"operator_scale", o.model_rates.operator_scale},
-              {"call_scale", o.model_rates.call()}}}};
+            {"model_rates", model_rates_to_json(o.model_rates)}};
   // Written only when fields were held (`--fix`), so earlier files read the same.
   if (!o.fixed.empty()) j["fixed_fields"] = {genome_to_hex(o.fixed.mask), genome_to_hex(o.fixed.bits)};
   return j;
@@ -127,6 +128,31 @@ class Reader {
   std::string origin_, path_;
 };
 
+/// The rates of model time (planner.json's options.model_rates, the rates file).
+/// Files written before the model counted smoothers and threats (December
+/// 2026) give seconds per waypoint and per gene, against the references of
+/// that model (20 ns and 2 ns): read as the same scales.
+ModelRates read_model_rates(const Reader& m) {
+  ModelRates rates;
+  const bool legacy = !m.has("evaluation_scale") && m.has("seconds_per_waypoint");
+  const char* first = legacy ? "seconds_per_waypoint" : "evaluation_scale";
+  const char* second = legacy ? "seconds_per_gene" : "operator_scale";
+  const double a = m.number(first), b = m.number(second);
+  if (!(a > 0) || !(b >= 0))
+    m.fail(first,
+           fmt::format("{} {} and {} {}: the first must be positive, the second not negative", first, a, second, b));
+  rates.evaluation_scale = legacy ? a / 20e-9 : a;
+  rates.operator_scale = legacy ? b / 2e-9 : b;
+  // Files written before the fixed part had a scale of its own: that of the
+  // rest of the evaluation (0), which is the model time they were evolved under.
+  if (m.has("call_scale")) {
+    const double c = m.number("call_scale");
+    if (!(c > 0)) m.fail("call_scale", fmt::format("call_scale {}: must be positive", c));
+    rates.call_scale = c;
+  }
+  return rates;
+}
+
 GenomeScore read_score(const Reader& r) {
   GenomeScore s;
   s.f_ep = r.number("f_ep");
@@ -174,28 +200,7 @@ ProgrammerOptions read_options(const Reader& r) {
     o.fixed.bits = parse_genome(f[1].get<std::string>()) & o.fixed.mask;
   }
   // Files written before the calibration have none: the reference rates.
-  // Files written before the model counted smoothers and threats (December
-  // 2026) give seconds per waypoint and per gene, against the references of
-  // that model (20 ns and 2 ns): read as the same scales.
-  if (r.has("model_rates")) {
-    const Reader m = r.object("model_rates");
-    const bool legacy = !m.has("evaluation_scale") && m.has("seconds_per_waypoint");
-    const char* first = legacy ? "seconds_per_waypoint" : "evaluation_scale";
-    const char* second = legacy ? "seconds_per_gene" : "operator_scale";
-    const double a = m.number(first), b = m.number(second);
-    if (!(a > 0) || !(b >= 0))
-      m.fail(first,
-             fmt::format("{} {} and {} {}: the first must be positive, the second not negative", first, a, second, b));
-    o.model_rates.evaluation_scale = legacy ? a / 20e-9 : a;
-    o.model_rates.operator_scale = legacy ? b / 2e-9 : b;
-    // Files written before the fixed part had a scale of its own: that of the
-    // rest of the evaluation (0), which is the model time they were evolved under.
-    if (m.has("call_scale")) {
-      const double c = m.number("call_scale");
-      if (!(c > 0)) m.fail("call_scale", fmt::format("call_scale {}: must be positive", c));
-      o.model_rates.call_scale = c;
-    }
-  }
+  if (r.has("model_rates")) o.model_rates = read_model_rates(r.object("model_rates"));
   return o;
 }
 
@@ -282,6 +287,41 @@ void save_planner_file(const PlannerFile& p, const std::string& path) {
 
 PlannerFile load_planner_file(const std::string& path) {
   return planner_file_from_json(read_json_file(path, "planner file"), path);
+}
+
+json rates_file_to_json(const RatesFile& f) {
+  json j = model_rates_to_json(f.rates);
+  j["format"] = "evoprog-model-rates-1";
+  j["scenarios"] = f.scenarios;
+  j["version"] = f.version;
+  return j;
+}
+
+RatesFile rates_file_from_json(const json& j, const std::string& origin) {
+  const Reader r(j, origin, "");
+  const json& format = r.at("format");
+  if (format != "evoprog-model-rates-1")
+    r.fail("format", fmt::format("{} is not \"evoprog-model-rates-1\" (a file of `evoprog calibrate`)", format.dump()));
+  RatesFile f;
+  f.rates = read_model_rates(r);
+  if (r.has("scenarios")) {
+    const json& s = r.at("scenarios");
+    if (!s.is_array()) r.fail("scenarios", fmt::format("expected an array of names, got {}", s.dump()));
+    for (const json& n : s) {
+      if (!n.is_string()) r.fail("scenarios", fmt::format("expected a name, got {}", n.dump()));
+      f.scenarios.push_back(n.get<std::string>());
+    }
+  }
+  if (r.has("version")) f.version = r.text("version");
+  return f;
+}
+
+void save_rates_file(const RatesFile& f, const std::string& path) {
+  write_file_atomic(path, rates_file_to_json(f).dump(2) + "\n");
+}
+
+RatesFile load_rates_file(const std::string& path) {
+  return rates_file_from_json(read_json_file(path, "rates file"), path);
 }
 
 }  // namespace evoprog

@@ -6,7 +6,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0
 check() { if ! eval "$2" >"$tmp/out" 2>&1; then echo "FAIL $1"; cat "$tmp/out"; fail=1; fi; }
 check_fails() { if eval "$2" >"$tmp/out" 2>&1; then echo "FAIL $1 (exit 0)"; fail=1; elif ! grep -q -- "$3" "$tmp/out"; then echo "FAIL $1: no '$3' in: $(cat "$tmp/out")"; fail=1; fi; }
-for c in plan scenario render planners "genome explain"; do check "help $c" "$ep $c --help"; done
+for c in plan scenario render planners "genome explain" calibrate; do check "help $c" "$ep $c --help"; done
 check "plan default" "$ep plan --seed 3 --output $tmp/p.json --map $tmp/m.svg"
 grep -q "success" "$tmp/out" || { echo "FAIL plan summary"; fail=1; }
 [ -s "$tmp/p.json" ] && [ -s "$tmp/m.svg" ] || { echo "FAIL plan outputs"; fail=1; }

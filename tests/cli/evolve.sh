@@ -108,6 +108,36 @@ if b["options"]["final_race"] != 0 or b["scores"]["rescored"]["runs"] != 2:
     print("FAIL no race", b["options"], b["scores"]["rescored"]); sys.exit(1)
 PY
 
+# calibrate writes a rates file; evolve --model-rates evolves under it, the
+# same genome from the same seed and rates, and records the rates it used.
+check "calibrate" "$ep calibrate --preset case1 -o $tmp/rates.json"
+grep -q "^calibrated   evaluations x" "$tmp/out" || { echo "FAIL calibrate output"; cat "$tmp/out"; fail=1; }
+python3 - "$tmp/rates.json" "$tmp/rates-fixed.json" <<'PY' || fail=1
+import json, sys
+r = json.load(open(sys.argv[1]))
+if r.get("format") != "evoprog-model-rates-1" or r.get("scenarios") != ["case1-1"] or not all(
+        r[k] > 0 for k in ("evaluation_scale", "operator_scale", "call_scale")):
+    print("FAIL rates file", r); sys.exit(1)
+# Fixed rates, so that the two evolutions below are the same whatever the machine measured.
+json.dump({"format": "evoprog-model-rates-1", "evaluation_scale": 2.0, "operator_scale": 3.0, "call_scale": 5.0},
+          open(sys.argv[2], "w"))
+PY
+check "evolve --model-rates" "$ep evolve $tiny --generations 2 --final-race 0 --seed 4 --model-rates $tmp/rates-fixed.json --output $tmp/mr1.json"
+check "evolve --model-rates again" "$ep evolve $tiny --generations 2 --final-race 0 --seed 4 --model-rates $tmp/rates-fixed.json --output $tmp/mr2.json"
+python3 - "$tmp/mr1.json" "$tmp/mr2.json" <<'PY' || fail=1
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+if a["options"]["model_rates"] != {"evaluation_scale": 2.0, "operator_scale": 3.0, "call_scale": 5.0}:
+    print("FAIL recorded rates", a["options"]["model_rates"]); sys.exit(1)
+if a["genome"] != b["genome"] or a["scores"] != b["scores"]:
+    print("FAIL the same rates and seed gave", a["genome"], b["genome"]); sys.exit(1)
+PY
+echo '{"format": "evoprog-model-rates-1", "evaluation_scale": 1, "operator_scale": 1, "call_scale": 0}' >"$tmp/rates-bad.json"
+check_fails "bad rates file" "$ep evolve $tiny --model-rates $tmp/rates-bad.json --output $tmp/no.json" "rates-bad.json: call_scale"
+check_fails "missing rates file" "$ep evolve $tiny --model-rates $tmp/none.json --output $tmp/no.json" "none.json"
+check_fails "rates and calibrate" "$ep evolve $tiny --model-rates $tmp/rates-fixed.json --calibrate" "excludes"
+[ ! -e "$tmp/no.json" ] || { echo "FAIL wrote a planner from a bad rates file"; fail=1; }
+
 # adapt: the comparison table.
 check "adapt" "$ep adapt --generations 2 --cluster 4 --repeats 1 --final-repeats 2 --seed 5 --output $tmp/adapt.json --map $tmp/adapt.svg"
 for w in "constraints \[g1, g2, g3, h1, h2\]" "^original " "^evolved " "SR" "mean F"; do

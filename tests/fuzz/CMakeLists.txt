@@ -1,6 +1,6 @@
 # Fuzzed readers (docs/robustness.md): one entry point per reader in targets.cpp,
 # replayed over the corpus in the default run, fuzzed with libFuzzer under clang.
-set(EVOPROG_FUZZ_TARGETS scenario ascii_grid geotiff planner_file plan checkpoint genome)
+set(EVOPROG_FUZZ_TARGETS scenario ascii_grid geotiff planner_file rates_file plan checkpoint genome)
 set(EVOPROG_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
 add_executable(evoprog_fuzz_replay replay.cpp targets.cpp)

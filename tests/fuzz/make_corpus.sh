@@ -12,13 +12,16 @@ cd "$tmp"
   --checkpoint ck.json -o planner.json -q >/dev/null
 "$cli" plan --planner-file planner.json -o plan.json -q
 "$cli" plan -o plan-ga.json -q
-mkdir -p "$corpus"/{plan,planner_file,checkpoint}
+"$cli" calibrate -o rates.json -q
+mkdir -p "$corpus"/{plan,planner_file,rates_file,checkpoint}
 for f in plan.json plan-ga.json; do
   cp $f "$corpus/plan/$f"
   head -c 500 $f >"$corpus/plan/truncated-$f"
 done
 cp planner.json "$corpus/planner_file/planner.json"
 head -c 1000 planner.json >"$corpus/planner_file/truncated.json"
+cp rates.json "$corpus/rates_file/rates.json"
+head -c 90 rates.json >"$corpus/rates_file/truncated.json"
 cp ck.json "$corpus/checkpoint/ck.json"
 head -c 1500 ck.json >"$corpus/checkpoint/truncated.json"
 sed 's/"generation":2/"generation":1e300/' ck.json >"$corpus/checkpoint/huge-generation.json"

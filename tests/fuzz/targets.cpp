@@ -82,6 +82,8 @@ void read(const std::string& target, const std::uint8_t* data, std::size_t size)
     (void)load_dem(scratch_file(data, size, ".tif"), "fuzz: terrain.path", false, kFuzzDemCells);
   } else if (target == "planner_file") {
     (void)planner_file_from_json(parse_json_text(text_of(data, size), "planner.json"), "planner.json");
+  } else if (target == "rates_file") {
+    (void)rates_file_from_json(parse_json_text(text_of(data, size), "rates.json"), "rates.json");
   } else if (target == "plan") {
     (void)plan_from_json(parse_json_text(text_of(data, size), "plan.json"), "plan.json");
   } else if (target == "checkpoint") {
@@ -96,8 +98,8 @@ void read(const std::string& target, const std::uint8_t* data, std::size_t size)
 }  // namespace
 
 const std::vector<std::string>& target_names() {
-  static const std::vector<std::string> names = {"scenario", "ascii_grid", "geotiff", "planner_file",
-                                                 "plan",     "checkpoint", "genome"};
+  static const std::vector<std::string> names = {"scenario",   "ascii_grid", "geotiff",    "planner_file",
+                                                 "rates_file", "plan",       "checkpoint", "genome"};
   return names;
 }
 

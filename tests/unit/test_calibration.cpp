@@ -136,6 +136,46 @@ TEST(Calibration, RecordedInThePlannerFileAndReadBack) {
   EXPECT_THROW(planner_file_from_json(bad, "bad.json"), InputError);
 }
 
+TEST(Calibration, TheRatesFileIsWrittenAndReadBack) {
+  // `evoprog calibrate -o FILE` / `evolve --model-rates FILE`.
+  const RatesFile f{{0.7, 1.1, 4.2}, {"case1-1"}, "test"};
+  const auto path = std::filesystem::temp_directory_path() / "evoprog-rates-test.json";
+  save_rates_file(f, path.string());
+  const RatesFile g = load_rates_file(path.string());
+  std::filesystem::remove(path);
+  EXPECT_EQ(g.rates, f.rates);
+  EXPECT_EQ(g.scenarios, f.scenarios);
+  EXPECT_EQ(g.version, "test");
+
+  const nlohmann::json j = rates_file_to_json(f);
+  EXPECT_EQ(j.at("format"), "evoprog-model-rates-1");
+  nlohmann::json two = j;  // two scales: the fixed part at the evaluations'
+  two.erase("call_scale");
+  EXPECT_EQ(rates_file_from_json(two, "two.json").rates, (ModelRates{0.7, 1.1}));
+  const auto refused = [&](nlohmann::json bad, const char* what) {
+    try {
+      rates_file_from_json(bad, "bad.json");
+      ADD_FAILURE() << "accepted " << bad.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json bad = j;
+  bad["format"] = 1;  // a planner file's format
+  refused(bad, "bad.json: format");
+  bad = j;
+  bad.erase("operator_scale");
+  refused(bad, "operator_scale: missing");
+  bad = j;
+  bad["evaluation_scale"] = "fast";
+  refused(bad, "evaluation_scale: expected a number");
+  bad = j;
+  bad["scenarios"] = "case1-1";
+  refused(bad, "scenarios: expected an array");
+  refused(nlohmann::json::array(), "expected a JSON object");
+  EXPECT_THROW(load_rates_file("/nonexistent/rates.json"), InputError);
+}
+
 TEST(Calibration, ThePlannerFileRunsUnderItsRates) {
   const auto path = std::filesystem::temp_directory_path() / "evoprog-calibration-test.json";
   save_planner_file(calibrated_file(), path.string());

@@ -58,4 +58,24 @@ void save_planner_file(const PlannerFile& p, const std::string& path);
 /// Throws InputError naming the file (and the field) when it cannot be read.
 PlannerFile load_planner_file(const std::string& path);
 
+/// {evaluation_scale, operator_scale, call_scale} (call_scale written as ModelRates::call()).
+nlohmann::json model_rates_to_json(const ModelRates& r);
+
+/// A machine's rates of model time as `evoprog calibrate` writes them
+/// (docs/formats.md "Rates file"), for `evolve --model-rates`: an evolution on
+/// one machine for the planner's time on another, and the same genome from
+/// the same seed and rates.
+struct RatesFile {
+  ModelRates rates;
+  std::vector<std::string> scenarios;  ///< the scenarios calibrate() timed
+  std::string version;                 ///< the evoprog version that wrote the file
+};
+nlohmann::json rates_file_to_json(const RatesFile& f);
+/// Errors have the form "FILE: FIELD: what is wrong".
+RatesFile rates_file_from_json(const nlohmann::json& j, const std::string& origin);
+/// Atomic write (temporary file + rename).
+void save_rates_file(const RatesFile& f, const std::string& path);
+/// Throws InputError naming the file (and the field) when it cannot be read.
+RatesFile load_rates_file(const std::string& path);
+
 }  // namespace evoprog
