@@ -462,7 +462,7 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
                   int threads, int cluster, int repeats, double expected_time_s, const py::handle& onboard,
                   const std::string& time, int missions, int final_repeats, int final_candidates, int final_race,
                   int final_race_repeats, int resample_top, double w1, double w2, bool calibrate_rates,
-                  const py::object& progress) {
+                  const py::object& model_rates, const py::object& progress) {
   const auto bad = [](const std::string& field, const std::string& value, const std::string& why) {
     return ConfigError(field + ": " + value + " " + why);
   };
@@ -532,10 +532,14 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
 
   // calibrate=True: this machine's rates of model time, measured once on the
   // missions (as `evoprog evolve --calibrate`; planner/calibration.hpp).
+  if (calibrate_rates && !model_rates.is_none())
+    throw ConfigError("calibrate, model_rates: give one (calibrate measures the rates, model_rates reads them)");
   if (calibrate_rates) {
     py::gil_scoped_release release;
     opt.model_rates = calibrate(costs).rates;
   }
+  // model_rates="rates.json": the rates `evoprog calibrate` (or evoprog.calibrate) wrote.
+  if (!model_rates.is_none()) opt.model_rates = load_rates_file(fspath(model_rates)).rates;
   auto evaluator = make_thread_evaluator(costs, opt, threads);
   Programmer prog(opt, *evaluator);
   // progress(record) after each generation; returning False stops the evolution there.
@@ -911,13 +915,48 @@ PYBIND11_MODULE(evoprog, m) {
         py::arg("repeats") = 2, py::arg("expected_time_s") = 0.01, py::arg("onboard") = "ga", py::arg("time") = "model",
         py::arg("missions") = 1, py::arg("final_repeats") = 30, py::arg("final_candidates") = 16,
         py::arg("final_race") = 4, py::arg("final_race_repeats") = 100, py::arg("resample_top") = 4,
-        py::arg("w1") = 0.9, py::arg("w2") = 0.1, py::arg("calibrate") = false, py::arg("progress") = py::none(),
+        py::arg("w1") = 0.9, py::arg("w2") = 0.1, py::arg("calibrate") = false, py::arg("model_rates") = py::none(),
+        py::arg("progress") = py::none(),
         "The Evolutionary Programmer (paper section IV; as `evoprog evolve`): evolves the planner genome that suits "
         "the scenarios best. scenarios: None, a path or Scenario, or a list of them; generations: 30 by default, "
         "until budget_s when only budget_s is given; calibrate: measure this machine's rates of model time once, "
-        "on the missions (as `evoprog evolve --calibrate`); progress(record) is called "
+        "on the missions (as `evoprog evolve --calibrate`); model_rates: a rates file of `evoprog calibrate` or "
+        "evoprog.calibrate to evolve under (as `--model-rates`); progress(record) is called "
         "after every generation with a dict (generation, best_f_ep, ...); returning False stops the evolution. "
         "Returns an Evolved.");
+
+  m.def(
+      "calibrate",
+      [](const py::handle& scenarios, const py::object& output) {
+        std::vector<py::object> items;
+        if (scenarios.is_none() || is_pathlike(scenarios) || py::isinstance<PyScenario>(scenarios))
+          items.push_back(py::reinterpret_borrow<py::object>(scenarios));
+        else
+          for (const auto& s : scenarios) items.push_back(py::reinterpret_borrow<py::object>(s));
+        std::vector<std::shared_ptr<const CostModel>> costs;
+        for (const auto& item : items) {
+          if (item.is_none()) continue;  // the built-in default: calibrate() without missions
+          std::optional<PyScenario> loaded;
+          costs.push_back(scenario_arg(item, loaded).cost_model());
+        }
+        Calibration c;
+        {
+          py::gil_scoped_release release;
+          c = calibrate(costs);
+        }
+        const RatesFile f{c.rates, c.scenarios, EVOPROG_VERSION};
+        if (!output.is_none()) save_rates_file(f, fspath(output));
+        py::dict d;
+        d["evaluation_scale"] = c.rates.evaluation_scale;
+        d["operator_scale"] = c.rates.operator_scale;
+        d["call_scale"] = c.rates.call();
+        d["scenarios"] = c.scenarios;
+        return d;
+      },
+      py::arg("scenarios") = py::none(), py::kw_only(), py::arg("output") = py::none(),
+      "This machine's rates of model time (as `evoprog calibrate`): planner runs of random genomes on the "
+      "scenarios (None, a path or Scenario, or a list; None is the built-in default), about a second. Returns "
+      "a dict of the scales; output: also write them as a rates file for evolve(model_rates=...).");
 
   m.def("bench", &bench_py, py::arg("suite"), py::kw_only(), py::arg("runs") = 0, py::arg("anytime_runs") = 0,
         py::arg("budget_s") = 0.0, py::arg("seed") = 1, py::arg("threads") = 0, py::arg("output") = "bench-results",

@@ -298,6 +298,28 @@ def test_evolve_calibrate_records_this_machines_rates(tmp_path):
     assert measured != reference
 
 
+def test_calibrate_writes_rates_that_evolve_reads(tmp_path):
+    # As `evoprog calibrate -o rates.json` and `evoprog evolve --model-rates rates.json`.
+    measured = evoprog.calibrate(bowl_scenario(), output=tmp_path / "rates.json")
+    assert all(measured[k] > 0 for k in ("evaluation_scale", "operator_scale", "call_scale"))
+    written = json.loads((tmp_path / "rates.json").read_text())
+    assert written["format"] == "evoprog-model-rates-1"
+    assert written["evaluation_scale"] == measured["evaluation_scale"]
+    fixed = tmp_path / "fixed.json"
+    fixed.write_text(json.dumps({"format": "evoprog-model-rates-1", "evaluation_scale": 2.0, "operator_scale": 3.0,
+                                 "call_scale": 5.0}))
+    small = dict(generations=1, cluster=3, repeats=1, final_repeats=1, final_candidates=1, final_race=0,
+                 resample_top=0, threads=1)
+    e = evoprog.evolve(bowl_scenario(), model_rates=fixed, **small)
+    e.save(tmp_path / "p.json")
+    rates = json.loads((tmp_path / "p.json").read_text())["options"]["model_rates"]
+    assert rates == {"evaluation_scale": 2.0, "operator_scale": 3.0, "call_scale": 5.0}
+    with pytest.raises(evoprog.ConfigError, match="calibrate, model_rates"):
+        evoprog.evolve(bowl_scenario(), model_rates=fixed, calibrate=True, **small)
+    with pytest.raises(evoprog.InputError, match="none.json"):
+        evoprog.evolve(bowl_scenario(), model_rates=tmp_path / "none.json", **small)
+
+
 def test_evolve_stops_when_progress_says_so():
     e = evoprog.evolve(generations=50, cluster=3, repeats=1, final_repeats=1, final_candidates=1, resample_top=0,
                        threads=1, progress=lambda r: r["generation"] < 1)
