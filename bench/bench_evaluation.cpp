@@ -68,6 +68,38 @@ void BM_Evaluate(benchmark::State& state) {
 }
 BENCHMARK(BM_Evaluate);
 
+/// The cost model alone on heuristic B-spline paths of n = 2..112 control
+/// points (m = 10..560 waypoints), with the benchmark mission's threats or
+/// (second argument 0) without them: the fixed part of an evaluation is the
+/// line's intercept over m (docs/speed.md "The calibration fitted to planner runs").
+void BM_EvaluateSize(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Scenario sc = default_scenario();
+  if (state.range(1) == 0) sc.radars.clear(), sc.missiles.clear(), sc.no_fly_zones.clear();
+  const auto cost =
+      std::make_shared<const PaperCost>(std::make_shared<const Mission>(std::make_shared<const Scenario>(sc)));
+  Problem pb(cost, n, SmootherKind::BSpline);
+  Rng rng(7);
+  Problem::Workspace ws;
+  Evaluation e;
+  std::vector<Path3> control, waypoints;
+  for (int i = 0; i < 64; ++i) {
+    std::vector<double> g;
+    heuristic_individual(pb, rng, g);
+    pb.evaluate(g, ws, e);
+    control.push_back(ws.control);
+    waypoints.push_back(ws.waypoints);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    cost->evaluate(control[i], waypoints[i], e);
+    benchmark::DoNotOptimize(e);
+    i = (i + 1) % control.size();
+  }
+  state.counters["waypoints"] = static_cast<double>(pb.layout().m);
+}
+BENCHMARK(BM_EvaluateSize)->ArgsProduct({{2, 4, 8, 14, 28, 56, 112}, {1, 0}})->ArgNames({"n", "threats"});
+
 /// Genes to score: rotate, smooth (each smoother) and evaluate.
 void BM_DecodeSmoothEvaluate(benchmark::State& state) {
   const auto kind = static_cast<SmootherKind>(state.range(0));
