@@ -94,21 +94,8 @@ void add_bench_latency(CLI::App& bench) {
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "User seed of the first run (then +1 per run)")->capture_default_str();
   sub->add_option("--deadline", args->deadline, "Hard wall-clock deadline of every run (e.g. 20ms)");
-  // The command runs from its parse callback (main.cpp only creates `bench`):
-  // its errors leave as CLI11's RuntimeError with main's exit codes (1 input, 2 configuration).
-  sub->callback([args] {
-    int code = 0;
-    try {
-      code = cmd_bench_latency(*args);
-    } catch (const InputError& e) {
-      fmt::print(stderr, "evoprog: error: {}\n", e.what());
-      code = 1;
-    } catch (const Error& e) {
-      fmt::print(stderr, "evoprog: error: {}\n", e.what());
-      code = 2;
-    }
-    throw CLI::RuntimeError(code);
-  });
+  // The command runs from its parse callback (main.cpp only creates `bench`).
+  sub->callback([args] { guarded([&] { return cmd_bench_latency(*args); }); });
 }
 
 }  // namespace evoprog::cli

@@ -36,6 +36,12 @@ class InterruptGuard {
   std::unique_ptr<Saved> saved_;
 };
 
+/// Runs a command from its parse callback: its evoprog errors leave as CLI11's
+/// RuntimeError with main's exit codes (1 input, 2 configuration), and so
+/// does a non-zero code it returns.
+void guarded(const std::function<int()>& body);
+/// "evaluations xE (their fixed part xC), operators xO of the reference".
+std::string rates_text(const ModelRates& r);
 /// Refuses to start a run whose output would land in a folder that does not exist.
 void check_output_folder(const std::string& path, const char* flag);
 /// Creates the folder DIR given to FLAG (and its parents); an InputError naming both when it cannot.

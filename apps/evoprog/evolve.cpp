@@ -313,15 +313,9 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
                time_mode_name(opt.time), ctx.size);
     if (!opt.fixed.empty()) fmt::print("fixed        {}\n", fixed_fields_text(opt.fixed));
     if (a.calibrate)
-      fmt::print(
-          "calibrated   evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference (timed on "
-          "{})\n",
-          opt.model_rates.evaluation_scale, opt.model_rates.call(), opt.model_rates.operator_scale,
-          fmt::join(calibration.scenarios, ", "));
-    if (!a.model_rates.empty())
-      fmt::print(
-          "model rates  evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference (from {})\n",
-          opt.model_rates.evaluation_scale, opt.model_rates.call(), opt.model_rates.operator_scale, a.model_rates);
+      fmt::print("calibrated   {} (timed on {})\n", rates_text(opt.model_rates),
+                 fmt::join(calibration.scenarios, ", "));
+    if (!a.model_rates.empty()) fmt::print("model rates  {} (from {})\n", rates_text(opt.model_rates), a.model_rates);
     std::fflush(stdout);
   }
 
@@ -433,11 +427,8 @@ void add_calibrate(CLI::App& app) {
   sub->add_option("--preset-seeds", a->preset_seeds, "Seeds of each preset, A-B (e.g. 1-50); default 1");
   sub->add_option("-o,--output", a->output, "Write the rates here (JSON, docs/formats.md \"Rates file\")");
   sub->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
-  // Runs from its parse callback, as `bench latency`: errors leave as CLI11's
-  // RuntimeError with main's exit codes (1 input, 2 configuration).
   sub->callback([a] {
-    int code = 0;
-    try {
+    guarded([&] {
       check_output_folder(a->output, "--output");
       std::vector<std::shared_ptr<const CostModel>> costs;
       if (!a->scenarios.empty() || !a->presets.empty())
@@ -445,19 +436,12 @@ void add_calibrate(CLI::App& app) {
       const Calibration c = calibrate(costs);
       if (!a->output.empty()) save_rates_file({c.rates, c.scenarios, EVOPROG_VERSION}, a->output);
       if (!a->quiet) {
-        fmt::print("calibrated   evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference\n",
-                   c.rates.evaluation_scale, c.rates.call(), c.rates.operator_scale);
+        fmt::print("calibrated   {}\n", rates_text(c.rates));
         fmt::print("timed on     {} ({:.2f} s of planner runs)\n", fmt::join(c.scenarios, ", "), c.planner_s);
         if (!a->output.empty()) fmt::print("wrote        {}\n", a->output);
       }
-    } catch (const InputError& e) {
-      fmt::print(stderr, "evoprog: error: {}\n", e.what());
-      code = 1;
-    } catch (const Error& e) {
-      fmt::print(stderr, "evoprog: error: {}\n", e.what());
-      code = 2;
-    }
-    throw CLI::RuntimeError(code);
+      return 0;
+    });
   });
 }
 

@@ -41,6 +41,25 @@ std::shared_ptr<const ev::Scenario> scenario_or_default(const std::string& path)
 
 namespace evoprog::cli {
 
+void guarded(const std::function<int()>& body) {
+  int rc = 0;
+  try {
+    rc = body();
+  } catch (const InputError& e) {
+    fmt::print(stderr, "evoprog: error: {}\n", e.what());
+    rc = 1;
+  } catch (const Error& e) {
+    fmt::print(stderr, "evoprog: error: {}\n", e.what());
+    rc = 2;
+  }
+  if (rc != 0) throw CLI::RuntimeError(rc);
+}
+
+std::string rates_text(const ModelRates& r) {
+  return fmt::format("evaluations x{:.2f} (their fixed part x{:.2f}), operators x{:.2f} of the reference",
+                     r.evaluation_scale, r.call(), r.operator_scale);
+}
+
 void check_output_folder(const std::string& path, const char* flag) {
   if (path.empty()) return;
   const auto dir = std::filesystem::path(path).parent_path();

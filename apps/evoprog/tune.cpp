@@ -37,22 +37,6 @@ struct TuneRunArgs {
   std::vector<std::string> config;
 };
 
-/// Runs `body`, turning evoprog errors into the CLI's exit codes (1 input, 2 configuration).
-template <class F>
-void guarded(F&& body) {
-  int rc = 0;
-  try {
-    rc = body();
-  } catch (const InputError& e) {
-    fmt::print(stderr, "evoprog: error: {}\n", e.what());
-    rc = 1;
-  } catch (const Error& e) {
-    fmt::print(stderr, "evoprog: error: {}\n", e.what());
-    rc = 2;
-  }
-  if (rc != 0) throw CLI::RuntimeError(rc);
-}
-
 int cmd_tune(const TuneArgs& a, const std::string& self) {
   TuneOptions o;
   o.scenarios = a.scenarios;

@@ -455,6 +455,16 @@ std::pair<std::uint64_t, std::string> onboard_arg(const py::handle& h) {
   return {genome_arg(h), ""};
 }
 
+/// The scenarios argument of evolve and calibrate: None, one scenario or path, or a list of them.
+std::vector<py::object> scenario_items(const py::handle& scenarios) {
+  std::vector<py::object> items;
+  if (scenarios.is_none() || is_pathlike(scenarios) || py::isinstance<PyScenario>(scenarios))
+    items.push_back(py::reinterpret_borrow<py::object>(scenarios));
+  else
+    for (const auto& s : scenarios) items.push_back(py::reinterpret_borrow<py::object>(s));
+  return items;
+}
+
 /// evoprog.evolve: the Evolutionary Programmer on the given scenarios (the
 /// scenarios' own start and goal, plus `missions - 1` random ones each, seeded
 /// as `evoprog evolve --missions`), with the thread evaluator.
@@ -505,12 +515,7 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
   const auto [onboard_genome, onboard_name] = onboard_arg(onboard);
   opt.onboard = onboard_genome;
 
-  // The scenarios: None, one scenario or path, or a list of them.
-  std::vector<py::object> items;
-  if (scenarios.is_none() || is_pathlike(scenarios) || py::isinstance<PyScenario>(scenarios))
-    items.push_back(py::reinterpret_borrow<py::object>(scenarios));
-  else
-    for (const auto& s : scenarios) items.push_back(py::reinterpret_borrow<py::object>(s));
+  const std::vector<py::object> items = scenario_items(scenarios);
   if (items.empty()) throw ConfigError("scenarios: the list is empty");
   std::vector<ScenarioRef> refs;
   std::vector<std::shared_ptr<const CostModel>> costs;
@@ -928,13 +933,8 @@ PYBIND11_MODULE(evoprog, m) {
   m.def(
       "calibrate",
       [](const py::handle& scenarios, const py::object& output) {
-        std::vector<py::object> items;
-        if (scenarios.is_none() || is_pathlike(scenarios) || py::isinstance<PyScenario>(scenarios))
-          items.push_back(py::reinterpret_borrow<py::object>(scenarios));
-        else
-          for (const auto& s : scenarios) items.push_back(py::reinterpret_borrow<py::object>(s));
         std::vector<std::shared_ptr<const CostModel>> costs;
-        for (const auto& item : items) {
+        for (const auto& item : scenario_items(scenarios)) {
           if (item.is_none()) continue;  // the built-in default: calibrate() without missions
           std::optional<PyScenario> loaded;
           costs.push_back(scenario_arg(item, loaded).cost_model());
