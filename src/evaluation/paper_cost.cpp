@@ -227,6 +227,26 @@ EVOPROG_VECTOR_CLONES void cull_pass(const ChunkBoxes& b, double px, double py, 
   }
 }
 
+/// The bounding box of every chunk of kChunk waypoints and the waypoint
+/// before it (its first segment), into b[0..6·chunks) as x0, x1, y0, y1, z0,
+/// z1 arrays of `chunks` each (ChunkBoxes). Minima and maxima are exact, so
+/// every code path gives the same bits.
+EVOPROG_VECTOR_CLONES void chunk_boxes(const double* __restrict X, const double* __restrict Y,
+                                       const double* __restrict Z, int m, double* __restrict b) {
+  const int chunks = (m + kChunk - 1) / kChunk;
+  for (int c = 0; c < chunks; ++c) {
+    const int k0 = std::max(0, c * kChunk - 1), k1 = std::min(m, (c + 1) * kChunk);
+    double x0 = X[k0], x1 = X[k0], y0 = Y[k0], y1 = Y[k0], z0 = Z[k0], z1 = Z[k0];
+    for (int k = k0 + 1; k < k1; ++k) {
+      x0 = std::min(x0, X[k]), x1 = std::max(x1, X[k]);
+      y0 = std::min(y0, Y[k]), y1 = std::max(y1, Y[k]);
+      z0 = std::min(z0, Z[k]), z1 = std::max(z1, Z[k]);
+    }
+    b[c] = x0, b[chunks + c] = x1, b[2 * chunks + c] = y0, b[3 * chunks + c] = y1, b[4 * chunks + c] = z0,
+    b[5 * chunks + c] = z1;
+  }
+}
+
 /// Scratch arrays of one evaluation, on the stack up to 1024 waypoints.
 struct Scratch {
   static constexpr int kStack = 1024;
@@ -340,17 +360,8 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   // squared distances of one site to them (cull_pass).
   double *bx0 = bb, *bx1 = bb + chunks, *by0 = bb + 2 * chunks, *by1 = bb + 3 * chunks, *bz0 = bb + 4 * chunks,
          *bz1 = bb + 5 * chunks, *near2 = bb + 6 * chunks;
-  for (int c = 0; c < chunks; ++c) {
-    const int k0 = std::max(0, c * K - 1), k1 = std::min(m, (c + 1) * K);
-    double x0 = X[k0], x1 = X[k0], y0 = Y[k0], y1 = Y[k0], z0 = Z[k0], z1 = Z[k0];
-    for (int k = k0 + 1; k < k1; ++k) {
-      x0 = std::min(x0, X[k]), x1 = std::max(x1, X[k]);
-      y0 = std::min(y0, Y[k]), y1 = std::max(y1, Y[k]);
-      z0 = std::min(z0, Z[k]), z1 = std::max(z1, Z[k]);
-    }
-    bx0[c] = x0, bx1[c] = x1, by0[c] = y0, by1[c] = y1, bz0[c] = z0, bz1[c] = z1;
-  }
   const ChunkBoxes boxes{bx0, bx1, by0, by1, bz0, bz1, chunks};
+  chunk_boxes(X, Y, Z, m, bb);
 
   // Missiles (eqs. `missile`, `f_missile`), waypoints 2..m.
   double missile = 0;

@@ -13,10 +13,12 @@
 namespace evoprog {
 namespace {
 
-// Terrain::height at n points. Three bodies, all bit for bit Terrain::height
-// (tests/codepaths compares them): a plain loop that GCC vectorises with
-// AVX-512 gathers (x86-64-v4) or leaves scalar (the x86-64 baseline), and for
-// AVX2 the pairs below.
+// Terrain::height at n points. Two bodies, both bit for bit Terrain::height
+// (tests/codepaths compares them): a plain loop for the x86-64 baseline, and
+// the pairs below for AVX2 and AVX-512. (GCC vectorises the plain loop for
+// AVX-512 without gathers, one load and insert per corner, and leaves the
+// last n mod 8 points to scalar code; on the Zen 5 that was 2-3 % slower in
+// BM_GaRun than the pairs, and a body of AVX-512 gathers no faster.)
 
 [[gnu::always_inline]] inline void heights_loop(const double* __restrict xs, const double* __restrict ys, int n,
                                                 double x0, double y0, double inv_s, int cols, int rows,
@@ -26,7 +28,8 @@ namespace {
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 // AVX2 has no fast gather on the CPUs that lack AVX-512 (GCC emulates it with
-// one scalar load per corner, three per point). A cell's corners come in two
+// one scalar load per corner, three per point), nor is AVX-512's faster on
+// the AMD CPUs we measured. A cell's corners come in two
 // pairs, (h00, h10) in row j and (h01, h11) in row j + 1, so each point costs
 // two 128-bit loads and the four points of a vector one transpose. Every
 // step is grid_height's, in its order: clamp, truncate, the triangle chosen
@@ -83,7 +86,7 @@ namespace {
 [[gnu::target("arch=x86-64-v4")]] void heights_pass(const double* __restrict xs, const double* __restrict ys, int n,
                                                     double x0, double y0, double inv_s, int cols, int rows,
                                                     const double* __restrict h, double* __restrict out) {
-  heights_loop(xs, ys, n, x0, y0, inv_s, cols, rows, h, out);
+  heights_pairs(xs, ys, n, x0, y0, inv_s, cols, rows, h, out);
 }
 [[gnu::target("avx2")]] void heights_pass(const double* __restrict xs, const double* __restrict ys, int n, double x0,
                                           double y0, double inv_s, int cols, int rows, const double* __restrict h,
@@ -95,7 +98,7 @@ namespace {
 // builds it for each).
 void heights_pass(const double* __restrict xs, const double* __restrict ys, int n, double x0, double y0, double inv_s,
                   int cols, int rows, const double* __restrict h, double* __restrict out) {
-#if defined(__AVX2__) && !defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(__AVX2__) && defined(__GNUC__) && !defined(__clang__)
   heights_pairs(xs, ys, n, x0, y0, inv_s, cols, rows, h, out);
 #else
   heights_loop(xs, ys, n, x0, y0, inv_s, cols, rows, h, out);
