@@ -71,18 +71,32 @@ EVOPROG_VECTOR_CLONES void linear_map(const double* __restrict wt, int n, int m,
   }
 }
 
-// The cubic B-spline's waypoints: four basis weights per waypoint, from the
-// control point first[j] on, summed in that order.
-EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict first, const std::array<double, 4>* __restrict w, int m,
-                                        const double* __restrict px, const double* __restrict py,
-                                        const double* __restrict pz, double* __restrict ox, double* __restrict oy,
-                                        double* __restrict oz) {
-  for (int j = 0; j < m; ++j) {
-    const int f = first[j];
-    const double w0 = w[j][0], w1 = w[j][1], w2 = w[j][2], w3 = w[j][3];
-    ox[j] = w0 * px[f] + w1 * px[f + 1] + w2 * px[f + 2] + w3 * px[f + 3];
-    oy[j] = w0 * py[f] + w1 * py[f + 1] + w2 * py[f + 2] + w3 * py[f + 3];
-    oz[j] = w0 * pz[f] + w1 * pz[f + 1] + w2 * pz[f + 2] + w3 * pz[f + 3];
+// The cubic B-spline's waypoints: waypoint j is w0 p_f + w1 p_{f+1} + w2
+// p_{f+2} + w3 p_{f+3}, f = first[j], summed in that order. The waypoints of
+// one f are a run [run[f], run[f + 1]) (f grows with j), so control point i
+// starts the sums of its own run and adds to those of the three runs before:
+// a column pass per control point over contiguous waypoints with its weights
+// `col` (from col + off[i], over [run[i - 3], run[i + 1])), in which every
+// sum keeps its order and no load is indexed (the loop over j with loads at
+// first[j] would need gathers).
+EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict run, const int* __restrict off,
+                                        const double* __restrict col, int n, const double* __restrict px,
+                                        const double* __restrict py, const double* __restrict pz, double* __restrict ox,
+                                        double* __restrict oy, double* __restrict oz) {
+  for (int i = 0; i < n; ++i) {
+    const int a = run[std::max(0, i - 3)], b = run[std::min(i, n - 3)], e = run[std::min(i + 1, n - 3)];
+    const double* __restrict w = col + off[i];
+    const double x = px[i], y = py[i], z = pz[i];
+    for (int j = a; j < b; ++j) {
+      ox[j] += w[j - a] * x;
+      oy[j] += w[j - a] * y;
+      oz[j] += w[j - a] * z;
+    }
+    for (int j = b; j < e; ++j) {
+      ox[j] = w[j - a] * x;
+      oy[j] = w[j - a] * y;
+      oz[j] = w[j - a] * z;
+    }
   }
 }
 
@@ -173,6 +187,20 @@ class BSplineSmoother final : public Smoother {
       first_[j] = span - p;
       w_[j] = basis;
     }
+    if (width_ == 4) {
+      // The runs of waypoints that share their first control point, and each
+      // control point's weights over the waypoints it enters (bspline4_map).
+      const int runs = n - 3;
+      run_.assign(static_cast<std::size_t>(runs + 1), m);
+      for (int j = m - 1; j >= 0; --j) run_[first_[j]] = j;
+      for (int f = runs - 1; f >= 0; --f) run_[f] = std::min(run_[f], run_[f + 1]);
+      off_.resize(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) {
+        off_[i] = static_cast<int>(col_.size());
+        for (int j = run_[std::max(0, i - 3)]; j < run_[std::min(i + 1, runs)]; ++j)
+          col_.push_back(w_[j][i - first_[j]]);
+      }
+    }
   }
   SmootherKind kind() const override { return SmootherKind::BSpline; }
 
@@ -184,7 +212,7 @@ class BSplineSmoother final : public Smoother {
     const double* __restrict py = points.y.data();
     const double* __restrict pz = points.z.data();
     if (width_ == 4) {
-      bspline4_map(first_.data(), w_.data(), m_, px, py, pz, out.x.data(), out.y.data(), out.z.data());
+      bspline4_map(run_.data(), off_.data(), col_.data(), n_, px, py, pz, out.x.data(), out.y.data(), out.z.data());
     } else {
       for (std::size_t j = 0; j < m; ++j) {
         const std::size_t f = static_cast<std::size_t>(first_[j]);
@@ -207,6 +235,11 @@ class BSplineSmoother final : public Smoother {
   int width_;                             // non-zero basis functions per waypoint
   std::vector<int> first_;                // index of the first of them, per waypoint
   std::vector<std::array<double, 4>> w_;  // their values (unused tail zero)
+  // Width 4 (bspline4_map): run_[f], the first waypoint whose first control
+  // point is f or later (f = 0..n-3, run_[n-3] = m); col_ from off_[i], the
+  // weights of control point i over waypoints run_[i-3] .. run_[i+1].
+  std::vector<int> run_, off_;
+  std::vector<double> col_;
 };
 
 // Dimensionless smoothing ratio of the RTS smoother, lambda = r / (q h^3):
