@@ -11,7 +11,7 @@ on the relative error, to
   threat_pairs       waypoint-threat pairs the cost model tested (PaperCost::reference_work_s)
   radar_terms        radar terms it computed
   individuals x individual_s   the operator table (a scale on kTableScale)
-  heuristic_genes, pair_genes, clone_pairs   (kModelSecondsPer* in engine.hpp)
+  heuristic_genes, antibody_pairs, pair_genes, clone_pairs   (kModelSecondsPer* in engine.hpp)
   repair             Rpar's own work at its measured rates (a scale on them)
 
 on the first half of the genomes, and checked on the second half; then on
@@ -33,8 +33,8 @@ import numpy as np
 
 # The fixed part of an evaluation as built (include/evoprog/search/problem.hpp).
 EVALUATION_OVERHEAD_S = 40e-9
-COUNTS = ["evaluations", "threat_pairs", "radar_terms", "table", "heuristic_genes", "pair_genes", "clone_pairs",
-          "repair"]
+COUNTS = ["evaluations", "threat_pairs", "radar_terms", "table", "heuristic_genes", "antibody_pairs", "pair_genes",
+          "clone_pairs", "repair"]
 # Rpar's rates as built (include/evoprog/planner/engine.hpp), which "repair" scales.
 REPAIR_GENE_S, REPAIR_MOVE_S = 0.88e-9, 33e-9
 

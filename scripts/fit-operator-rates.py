@@ -11,7 +11,8 @@ individual's work in one generation:
   base_a + base_b * genes + sum over the four slots (a_v + b_v * genes + c_v * N)
 
 plus, for a repair (Rpar), its own work counted in genes and moves
-(RepairWork, include/evoprog/planner/engine.hpp), fitted apart.
+(RepairWork, include/evoprog/planner/engine.hpp), and for the antibody
+(Anti), its distances and the genes they read (ModelWork), fitted apart.
 
 base_a + base_b * genes is the GA's own line through its two gene counts (at
 40 individuals); a_v and b_v are a variant's difference from that line; c_v
@@ -71,19 +72,23 @@ def main(path):
                 sys.exit(f"{path}: no row for {slot}={v}")
         print(f"// {slot}: {{a, b, c}} per value")
         print(f"inline constexpr SlotRate k{slot}[] = {{{', '.join(entries)}}};")
-    fit_repair(rows, t)
+    fit_counted(rows, t, "Rpar", ("repair_genes", "repair_moves"), ("kModelSecondsPerRepairGene",
+                                                                    "kModelSecondsPerRepairMove"))
+    fit_counted(rows, t, "Anti", ("antibody_pairs", "pair_genes"), ("kModelSecondsPerAntibodyPair",
+                                                                   "kModelSecondsPerPairGene"))
 
 
-def fit_repair(rows, t):
-    """Rpar's own work: a variant's excess over the GA, per individual, as
-    r_gene * repair_genes + r_move * repair_moves (least squares through 0
-    over the three repairs, both gene counts and both population sizes)."""
+def fit_counted(rows, t, slot, columns, names):
+    """A slot's own counted work (Rpar: genes and moves, RepairWork; Anti:
+    distances and the genes they read): a variant's excess over the GA, per
+    individual, as r1 * count1 + r2 * count2 (least squares through 0 over
+    the slot's variants, both gene counts and both population sizes)."""
     xs, ys = [], []
     for r in rows:
-        if r["slot"] != "Rpar" or "repair_genes" not in r:
+        if r["slot"] != slot or columns[0] not in r:
             continue
         key = (int(r["genes"]), int(r["population"]))
-        xs.append((float(r["repair_genes"]), float(r["repair_moves"])))
+        xs.append((float(r[columns[0]]), float(r[columns[1]])))
         ys.append(float(r["individual_s"]) - t[("base", 0)][key])
     if not xs:
         return
@@ -94,12 +99,12 @@ def fit_repair(rows, t):
     s_gy = sum(g * y for (g, _), y in zip(xs, ys))
     s_my = sum(m * y for (_, m), y in zip(xs, ys))
     det = s_gg * s_mm - s_gm * s_gm
-    r_gene = (s_gy * s_mm - s_my * s_gm) / det
-    r_move = (s_my * s_gg - s_gy * s_gm) / det
-    print(f"// Rpar: {len(xs)} rows; residuals (s per individual): "
-          + ", ".join(f"{y - r_gene * g - r_move * m:.2g}" for (g, m), y in zip(xs, ys)))
-    print(f"inline constexpr double kModelSecondsPerRepairGene = {r_gene:.3g};")
-    print(f"inline constexpr double kModelSecondsPerRepairMove = {r_move:.3g};")
+    r1 = (s_gy * s_mm - s_my * s_gm) / det
+    r2 = (s_my * s_gg - s_gy * s_gm) / det
+    print(f"// {slot}: {len(xs)} rows; residuals (s per individual): "
+          + ", ".join(f"{y - r1 * g - r2 * m:.2g}" for (g, m), y in zip(xs, ys)))
+    print(f"inline constexpr double {names[0]} = {r1:.3g};")
+    print(f"inline constexpr double {names[1]} = {r2:.3g};")
 
 
 if __name__ == "__main__":

@@ -33,8 +33,8 @@ int main(int argc, char** argv) {
     add(load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, m)));
   fmt::print(
       "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
-      "individual_s,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,radar_terms,m,sites,"
-      "zones,probe_ratio\n");
+      "individual_s,antibody_pairs,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,"
+      "radar_terms,m,sites,zones,probe_ratio\n");
   for (int g = 0; g < genomes; ++g) {
     const std::uint64_t genome = wall_model_genome(1, g);
     const PlannerSpec spec = decode(genome);
@@ -48,12 +48,12 @@ int main(int argc, char** argv) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (seed == 0) continue;  // the untimed first run
         const ModelWork& w = p.model_work();
-        fmt::print("{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{},{},{:.6g}\n",
+        fmt::print("{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{},{},{},{:.6g}\n",
                    genome_to_hex(genome), sc.name, seed, wall, p.model_time_s(), p.evaluations(),
-                   p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.individual_s, w.pair_genes,
-                   w.clone_pairs, w.repair.genes, w.repair.moves, p.generation(), p.path_work().threat_pairs,
-                   p.path_work().radar_terms, p.problem().layout().m, sc.radars.size() + sc.missiles.size(),
-                   sc.no_fly_zones.size(), probe);
+                   p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.individual_s,
+                   w.antibody_pairs, w.pair_genes, w.clone_pairs, w.repair.genes, w.repair.moves, p.generation(),
+                   p.path_work().threat_pairs, p.path_work().radar_terms, p.problem().layout().m,
+                   sc.radars.size() + sc.missiles.size(), sc.no_fly_zones.size(), probe);
       }
     }
     std::fflush(stdout);

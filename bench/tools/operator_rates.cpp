@@ -1,12 +1,12 @@
 // The data behind the per-operator rates of model time (docs/speed.md "The
 // operators' work, slot by slot", "The repair's own work"): the on-board GA
 // and every variant of it that changes one slot (Exploit, Explore, So, Se,
-// Rpar), run with evaluations made nearly free (a cost model of a few
+// Rpar, Anti), run with evaluations made nearly free (a cost model of a few
 // operations per waypoint on the polyline "smoother"), so that the wall time
 // of a run is its operators' work. One CSV row per variant and control-point
 // count: the wall time per individual and generation (the median of the runs,
 // the evaluations' measured time taken out), at 40 and 200 individuals, and
-// the repair's counted work per individual. scripts/fit-operator-rates.py
+// the repair's and the antibody's counted work per individual. scripts/fit-operator-rates.py
 // turns them into the table of src/planner/model_rates.cpp and the repair's
 // rates in include/evoprog/planner/engine.hpp.
 //   build/bin/evoprog_operator_rates [RUNS=7] > operators.csv
@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   vary("So", 4, &PlannerSpec::sort);
   vary("Se", 4, &PlannerSpec::selection);
   vary("Rpar", 4, &PlannerSpec::repair);
+  vary("Anti", 4, &PlannerSpec::antibody);
 
   // Every configuration is a variant at a population size and a control-point
   // rule; the runs go round all configurations in turn, so that a change of
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
         configs.push_back(v);
       }
   std::vector<std::vector<double>> per_individual(configs.size()), per_evaluation(configs.size()),
-      repair_genes(configs.size()), repair_moves(configs.size());
+      repair_genes(configs.size()), repair_moves(configs.size()), antibody_pairs(configs.size()),
+      pair_genes(configs.size());
   std::vector<int> n(configs.size());
   for (int r = -1; r < runs; ++r)  // r = -1: an untimed first round
     for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -118,17 +120,22 @@ int main(int argc, char** argv) {
       if (r < 0) continue;
       // The rest of the counted work (heuristic individuals, ...) at its reference rates.
       const ModelWork& w = p.model_work();
-      // (The repair's own work stays in: its rates are fitted from these rows.)
-      const double other = w.reference_s() - w.individuals * w.individual_s - w.repair_s();
+      // (The repair's and the antibody's own work stay in: their rates are fitted from these rows.)
+      const double other = w.reference_s() - w.individuals * w.individual_s - w.repair_s() - w.antibody_s();
       const double individuals = std::max(w.individuals, 1.0);
       per_individual[c].push_back((wall - static_cast<double>(p.evaluations()) * eval_s - other) / individuals);
       per_evaluation[c].push_back(eval_s);
       repair_genes[c].push_back(w.repair.genes / individuals);
       repair_moves[c].push_back(w.repair.moves / individuals);
+      antibody_pairs[c].push_back(w.antibody_pairs / individuals);
+      pair_genes[c].push_back(w.pair_genes / individuals);
     }
-  fmt::print("slot,value,control_points,genes,population,individual_s,evaluation_s,repair_genes,repair_moves,runs\n");
+  fmt::print(
+      "slot,value,control_points,genes,population,individual_s,evaluation_s,repair_genes,repair_moves,antibody_pairs,"
+      "pair_genes,runs\n");
   for (std::size_t c = 0; c < configs.size(); ++c)
-    fmt::print("{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", configs[c].slot, configs[c].value, n[c], 3 * n[c],
-               population_size(configs[c].spec), percentile(per_individual[c], 0.5), percentile(per_evaluation[c], 0.5),
-               percentile(repair_genes[c], 0.5), percentile(repair_moves[c], 0.5), runs);
+    fmt::print("{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", configs[c].slot, configs[c].value, n[c],
+               3 * n[c], population_size(configs[c].spec), percentile(per_individual[c], 0.5),
+               percentile(per_evaluation[c], 0.5), percentile(repair_genes[c], 0.5), percentile(repair_moves[c], 0.5),
+               percentile(antibody_pairs[c], 0.5), percentile(pair_genes[c], 0.5), runs);
 }

@@ -18,6 +18,26 @@ double gene_distance(const Layout& L, std::span<const double> a, std::span<const
   return s / static_cast<double>(g);
 }
 
+bool genes_near(const Layout& L, std::span<const double> a, std::span<const double> b, double threshold,
+                long& examined) {
+  const std::size_t g = std::min(a.size(), b.size());
+  if (g == 0) return 0.0 < threshold;
+  const double n = static_cast<double>(g), bound = threshold * n;
+  double s = 0;
+  for (std::size_t k = 0; k < g; ++k) {
+    const double box = L.hi[k] - L.lo[k];
+    if (box > 0) s += std::min(1.0, std::abs(a[k] - b[k]) / box);
+    // s >= bound is the cheap test; the quotient is gene_distance's own, so
+    // the answer is its answer (a larger sum only gives a larger quotient).
+    if (s >= bound && !(s / n < threshold)) {
+      examined += static_cast<long>(k + 1);
+      return false;
+    }
+  }
+  examined += static_cast<long>(g);
+  return s / n < threshold;
+}
+
 int best_index(const Population& pop) {
   int best = 0;
   for (int i = 1; i < static_cast<int>(pop.size()); ++i)

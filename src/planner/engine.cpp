@@ -158,7 +158,11 @@ void Planner::evolve(Population& pop, int index) {
   const int size = static_cast<int>(pop.size());
   sorter_->rank(pop, st, ranking_);
   if (cut(false)) return;
-  if (sl.antibody) sl.antibody->apply(pop, problem_->layout(), ranking_);
+  if (sl.antibody) {
+    long pairs = 0;
+    work_.pair_genes += static_cast<double>(sl.antibody->apply(pop, problem_->layout(), ranking_, pairs));
+    work_.antibody_pairs += static_cast<double>(pairs);
+  }
   scores_.resize(size);
   for (int i = 0; i < size; ++i) scores_[i] = scores_by_rank_[ranking_.rank[i]];
 
@@ -400,13 +404,11 @@ void Planner::step() {
       status_ = PlanStatus::Deadline;
       return;
     }
-    // Model time: the operators' work per individual, and the pairwise
-    // operators: the antibody's distances between every pair (and to the
-    // dominant genotype), forbid clones' comparisons of every pair (which
-    // stop at the first differing gene).
-    const double size = static_cast<double>(pops_[j].size()), genes = problem_->layout().genes();
+    // Model time: the operators' work per individual, and forbid clones'
+    // comparisons of every pair (which stop at the first differing gene; the
+    // antibody's distances are counted where they are taken, in evolve).
+    const double size = static_cast<double>(pops_[j].size());
     work_.individuals += size;
-    if (slots_->antibody) work_.pair_genes += (size * (size - 1) / 2 + size) * genes;
     if (spec_.forbid_clones) work_.clone_pairs += size * (size - 1) / 2;
   }
   ++state_.generation;

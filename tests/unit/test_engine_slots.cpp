@@ -495,6 +495,37 @@ TEST(EngineSlotOperators, GeneDistanceIsNormalised) {
   EXPECT_DOUBLE_EQ(detail::gene_similarity(L, a, b), 0.0);
 }
 
+TEST(EngineSlotOperators, GenesNearIsTheDistanceTestAndStopsEarly) {
+  Fixture f;
+  const Layout& L = f.problem.layout();
+  const int g = L.genes();
+  Population pop = f.population(6);
+  // Pairs at every distance: far (two heuristic individuals), near (one gene
+  // moved a little), equal; thresholds on both sides of each distance.
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> pairs;
+  for (int i = 1; i < 6; ++i) pairs.emplace_back(pop[0].genes, pop[i].genes);
+  for (int k = 0; k < g; k += 3) {
+    std::vector<double> b = pop[0].genes;
+    b[k] += 0.004 * (L.hi[k] - L.lo[k]) * g;  // a distance of about 0.004 alone
+    pairs.emplace_back(pop[0].genes, b);
+  }
+  pairs.emplace_back(pop[0].genes, pop[0].genes);
+  long far_read = 0, far = 0;
+  for (const auto& [a, b] : pairs) {
+    const double d = detail::gene_distance(L, a, b);
+    for (double t : {0.0, d, std::nextafter(d, 1.0), 0.5 * d, 2 * d, detail::kNearDistance}) {
+      long read = 0;
+      EXPECT_EQ(detail::genes_near(L, a, b, t, read), d < t) << d << " " << t;
+      EXPECT_GE(read, 1);
+      EXPECT_LE(read, g);
+      if (d > 10 * detail::kNearDistance && t == detail::kNearDistance) far_read += read, ++far;
+    }
+  }
+  // Far pairs are decided before half their genes.
+  ASSERT_GT(far, 0);
+  EXPECT_LT(far_read, far * g / 2);
+}
+
 TEST(EngineSlotOperators, CellularMatesAreRingNeighbours) {
   Fixture f;
   Population pop = f.population(10);
@@ -546,7 +577,12 @@ TEST(EngineSlotOperators, AntibodyDemotesTheDominantGenotype) {
     Ranking r;
     sorter->rank(pop, RunState{}, r);
     const Ranking before = r;
-    detail::Antibody(rate).apply(pop, f.problem.layout(), r);
+    long pairs = 0;
+    const long read = detail::Antibody(rate).apply(pop, f.problem.layout(), r, pairs);
+    // Every pair, then the cluster's distances to the dominant one; each reads 1..genes genes.
+    EXPECT_EQ(pairs, 10 * 9 / 2 + 9);
+    EXPECT_GE(read, pairs);
+    EXPECT_LE(read, pairs * f.problem.layout().genes());
     const int demoted = std::max(1, static_cast<int>(std::lround(rate * 10)));
     // The clones but their best-ranked one sink to the end; the others keep their order.
     int sunk = 0;

@@ -136,7 +136,12 @@ TEST(ModelTime, IsTheEvaluationsAndTheCountedWork) {
   const double size = population_size(spec), genes = p.problem().layout().genes();
   EXPECT_DOUBLE_EQ(w.individuals, 4 * size);
   EXPECT_DOUBLE_EQ(w.clone_pairs, 4 * size * (size - 1) / 2);
-  EXPECT_DOUBLE_EQ(w.pair_genes, 4 * (size * (size - 1) / 2 + size) * genes);
+  // The antibody: every pair, and (when a genotype dominates) the rest to it;
+  // each distance reads from one gene to all of them (genes_near).
+  EXPECT_GE(w.antibody_pairs, 4 * size * (size - 1) / 2);
+  EXPECT_LE(w.antibody_pairs, 4 * (size * (size - 1) / 2 + size - 1));
+  EXPECT_GE(w.pair_genes, w.antibody_pairs);
+  EXPECT_LT(w.pair_genes, w.antibody_pairs * genes);
   EXPECT_GT(w.heuristic_genes, size * genes);  // the initial population and the injections
   EXPECT_DOUBLE_EQ(w.individual_s, reference_individual_s(spec, static_cast<int>(genes)));
   EXPECT_GT(p.path_work().threat_pairs, 0);  // the default scenario's threats

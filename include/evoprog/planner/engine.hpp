@@ -42,10 +42,15 @@ enum class ClockKind { Wall, Model };
 /// Cases 1-4 and the paper's maps, docs/speed.md): an individual in a
 /// generation (operators, sort, replacement: reference_individual_s, which
 /// depends on the planner's operators and its genes), a gene drawn by
-/// heuristic_individual, a gene of an antibody distance between two
-/// individuals, a forbid-clones comparison of two individuals.
+/// heuristic_individual, an antibody distance between two individuals and
+/// each gene it reads, a forbid-clones comparison of two individuals.
 inline constexpr double kModelSecondsPerHeuristicGene = 21e-9;
-inline constexpr double kModelSecondsPerPairGene = 1.3e-9;
+/// The antibody's distances stop once they are decided (genes_near): a
+/// rate per distance and per gene read, fitted by
+/// build/bin/evoprog_operator_rates with scripts/fit-operator-rates.py
+/// (docs/speed.md "The antibody's distances stop early").
+inline constexpr double kModelSecondsPerAntibodyPair = 20e-9;
+inline constexpr double kModelSecondsPerPairGene = 1.26e-9;
 inline constexpr double kModelSecondsPerClonePair = 1.9e-9;
 /// Rpar's own work besides its evaluations (RepairWork): per gene of the
 /// control points scanned for violations and of the trials copied and put
@@ -66,13 +71,17 @@ struct ModelWork {
   double individual_s = 0;     ///< the planner's reference_individual_s
   double individuals = 0;      ///< population size, per population and generation
   double heuristic_genes = 0;  ///< genes of heuristic individuals (initial population, restarts, injection)
-  double pair_genes = 0;       ///< antibody: genes of the pairwise distances
+  double antibody_pairs = 0;   ///< antibody: pairwise distances taken
+  double pair_genes = 0;       ///< antibody: genes those distances read (genes_near stops early)
   double clone_pairs = 0;      ///< forbid clones: pairs compared
   RepairWork repair;           ///< Rpar: genes scanned and copied, points moved
   /// Reference seconds of this work.
   double reference_s() const {
-    return individuals * individual_s + heuristic_genes * kModelSecondsPerHeuristicGene +
-           pair_genes * kModelSecondsPerPairGene + clone_pairs * kModelSecondsPerClonePair + repair_s();
+    return individuals * individual_s + heuristic_genes * kModelSecondsPerHeuristicGene + antibody_s() +
+           clone_pairs * kModelSecondsPerClonePair + repair_s();
+  }
+  double antibody_s() const {
+    return antibody_pairs * kModelSecondsPerAntibodyPair + pair_genes * kModelSecondsPerPairGene;
   }
   double repair_s() const {
     return repair.genes * kModelSecondsPerRepairGene + repair.moves * kModelSecondsPerRepairMove;
