@@ -531,7 +531,7 @@ double reference_smooth_s(SmootherKind kind, int num_points, int m) {
     case SmootherKind::Rts:
       return 0.22e-9 * n * w;
     case SmootherKind::BSpline:
-      return 3.1e-9 * w;
+      return 2.5e-9 * w;
     case SmootherKind::TangentCircle:
       return 20e-9 * w;
     case SmootherKind::Polyline:
