@@ -360,8 +360,8 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
   // squared distances of one site to them (cull_pass).
   double *bx0 = bb, *bx1 = bb + chunks, *by0 = bb + 2 * chunks, *by1 = bb + 3 * chunks, *bz0 = bb + 4 * chunks,
          *bz1 = bb + 5 * chunks, *near2 = bb + 6 * chunks;
-  const ChunkBoxes boxes{bx0, bx1, by0, by1, bz0, bz1, chunks};
   chunk_boxes(X, Y, Z, m, bb);
+  const ChunkBoxes boxes{bx0, bx1, by0, by1, bz0, bz1, chunks};
 
   // Missiles (eqs. `missile`, `f_missile`), waypoints 2..m.
   double missile = 0;

@@ -10,30 +10,27 @@
 
 namespace evoprog::detail {
 
-long Antibody::apply(const Population& pop, const Layout& L, Ranking& r, long& pairs) {
+void Antibody::apply(const Population& pop, const Layout& L, Ranking& r, PairWork& work) {
   const int n = static_cast<int>(pop.size());
-  long genes = 0;
-  if (!(rate_ > 0) || n < 3) return genes;
+  if (!(rate_ > 0) || n < 3) return;
   // Concentration: how many others are within kNearDistance of each individual.
   conc_.assign(n, 0);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      if (genes_near(L, pop[i].genes, pop[j].genes, kNearDistance, genes)) ++conc_[i], ++conc_[j];
-  pairs += static_cast<long>(n) * (n - 1) / 2;
+      if (genes_near(L, pop[i].genes, pop[j].genes, kNearDistance, work)) ++conc_[i], ++conc_[j];
   int c = 0;
   for (int i = 1; i < n; ++i)
     if (conc_[i] > conc_[c] || (conc_[i] == conc_[c] && r.rank[i] < r.rank[c])) c = i;
-  if (conc_[c] == 0) return genes;
+  if (conc_[c] == 0) return;
   // The dominant genotype's cluster, best ranked first; its best member keeps
   // its place, the next `count` members are moved to the end of the order.
   cluster_.clear();
   for (int i = 0; i < n; ++i)
-    if (i == c || genes_near(L, pop[i].genes, pop[c].genes, kNearDistance, genes)) cluster_.push_back(i);
-  pairs += n - 1;
+    if (i == c || genes_near(L, pop[i].genes, pop[c].genes, kNearDistance, work)) cluster_.push_back(i);
   std::sort(cluster_.begin(), cluster_.end(), [&](int a, int b) { return r.rank[a] < r.rank[b]; });
   const int count =
       std::min(std::max(1, static_cast<int>(std::lround(rate_ * n))), static_cast<int>(cluster_.size()) - 1);
-  if (count <= 0) return genes;
+  if (count <= 0) return;
   demoted_.assign(n, 0);
   for (int k = 1; k <= count; ++k) demoted_[cluster_[k]] = 1;
   keep_.clear();
@@ -52,7 +49,6 @@ long Antibody::apply(const Population& pop, const Layout& L, Ranking& r, long& p
       for (int i = 0; i < n; ++i)
         if (demoted_[i]) r.key[i] = worst;
   }
-  return genes;
 }
 
 }  // namespace evoprog::detail

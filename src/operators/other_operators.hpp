@@ -42,12 +42,17 @@ struct Better {
 
 /// Normalised gene distance: mean over genes of |a_k - b_k| / (hi_k - lo_k), in [0, 1].
 double gene_distance(const Layout& L, std::span<const double> a, std::span<const double> b);
+/// Distances taken by genes_near and the genes they read (model time counts
+/// the antibody's: ModelWork::antibody_pairs, pair_genes).
+struct PairWork {
+  long pairs = 0, genes = 0;
+};
 /// gene_distance(L, a, b) < threshold, bit for bit, without the rest of the
 /// sum once its partial sum decides it: the terms are >= 0, so the sum (and
-/// its quotient by the number of genes) can only grow. Adds the genes read to
-/// `examined` (model time counts them, ModelWork::pair_genes).
+/// its quotient by the number of genes) can only grow. Counts the distance
+/// and the genes it read into `work`.
 bool genes_near(const Layout& L, std::span<const double> a, std::span<const double> b, double threshold,
-                long& examined);
+                PairWork& work);
 /// Similarity 1 - gene_distance (Case2).
 inline double gene_similarity(const Layout& L, std::span<const double> a, std::span<const double> b) {
   return 1.0 - gene_distance(L, a, b);
@@ -150,9 +155,8 @@ void violating_points(const Problem& problem, std::span<const double> genes, std
 class Antibody {
  public:
   explicit Antibody(double rate) : rate_(rate) {}
-  /// Reorders `r` (order, rank, key) in place. Returns the genes its
-  /// distances read (genes_near) and, through `pairs`, how many distances it took.
-  long apply(const Population& pop, const Layout& L, Ranking& r, long& pairs);
+  /// Reorders `r` (order, rank, key) in place; its distances are counted into `work`.
+  void apply(const Population& pop, const Layout& L, Ranking& r, PairWork& work);
 
  private:
   double rate_;

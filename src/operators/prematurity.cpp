@@ -34,9 +34,9 @@ bool premature(PrematureKind kind, int param, const Population& pop, int best, c
       return st.stagnant >= stagnation_generations(param);
     case PrematureKind::Homogenisation: {
       int near = 0;
-      long genes = 0;  // not counted in model time (n distances per generation)
+      PairWork work;  // not counted in model time (n distances per generation)
       for (const auto& ind : pop)
-        if (genes_near(L, ind.genes, b.genes, kNearDistance, genes)) ++near;
+        if (genes_near(L, ind.genes, b.genes, kNearDistance, work)) ++near;
       return static_cast<double>(near) / static_cast<double>(pop.size()) > homogenisation_share(param);
     }
     case PrematureKind::Goal:

@@ -159,9 +159,10 @@ void Planner::evolve(Population& pop, int index) {
   sorter_->rank(pop, st, ranking_);
   if (cut(false)) return;
   if (sl.antibody) {
-    long pairs = 0;
-    work_.pair_genes += static_cast<double>(sl.antibody->apply(pop, problem_->layout(), ranking_, pairs));
-    work_.antibody_pairs += static_cast<double>(pairs);
+    detail::PairWork w;
+    sl.antibody->apply(pop, problem_->layout(), ranking_, w);
+    work_.antibody_pairs += static_cast<double>(w.pairs);
+    work_.pair_genes += static_cast<double>(w.genes);
   }
   scores_.resize(size);
   for (int i = 0; i < size; ++i) scores_[i] = scores_by_rank_[ranking_.rank[i]];

@@ -77,16 +77,11 @@ namespace {
 #endif
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(EVOPROG_NO_CLONES)
-// Function multi-versioning (as EVOPROG_VECTOR_CLONES, with a body of its own for AVX2).
+// Function multi-versioning: the baseline loop, and the pairs for every CPU with AVX2 (AVX-512 ones too).
 [[gnu::target("default")]] void heights_pass(const double* __restrict xs, const double* __restrict ys, int n, double x0,
                                              double y0, double inv_s, int cols, int rows, const double* __restrict h,
                                              double* __restrict out) {
   heights_loop(xs, ys, n, x0, y0, inv_s, cols, rows, h, out);
-}
-[[gnu::target("arch=x86-64-v4")]] void heights_pass(const double* __restrict xs, const double* __restrict ys, int n,
-                                                    double x0, double y0, double inv_s, int cols, int rows,
-                                                    const double* __restrict h, double* __restrict out) {
-  heights_pairs(xs, ys, n, x0, y0, inv_s, cols, rows, h, out);
 }
 [[gnu::target("avx2")]] void heights_pass(const double* __restrict xs, const double* __restrict ys, int n, double x0,
                                           double y0, double inv_s, int cols, int rows, const double* __restrict h,

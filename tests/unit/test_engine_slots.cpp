@@ -514,11 +514,12 @@ TEST(EngineSlotOperators, GenesNearIsTheDistanceTestAndStopsEarly) {
   for (const auto& [a, b] : pairs) {
     const double d = detail::gene_distance(L, a, b);
     for (double t : {0.0, d, std::nextafter(d, 1.0), 0.5 * d, 2 * d, detail::kNearDistance}) {
-      long read = 0;
-      EXPECT_EQ(detail::genes_near(L, a, b, t, read), d < t) << d << " " << t;
-      EXPECT_GE(read, 1);
-      EXPECT_LE(read, g);
-      if (d > 10 * detail::kNearDistance && t == detail::kNearDistance) far_read += read, ++far;
+      detail::PairWork w;
+      EXPECT_EQ(detail::genes_near(L, a, b, t, w), d < t) << d << " " << t;
+      EXPECT_EQ(w.pairs, 1);
+      EXPECT_GE(w.genes, 1);
+      EXPECT_LE(w.genes, g);
+      if (d > 10 * detail::kNearDistance && t == detail::kNearDistance) far_read += w.genes, ++far;
     }
   }
   // Far pairs are decided before half their genes.
@@ -577,12 +578,12 @@ TEST(EngineSlotOperators, AntibodyDemotesTheDominantGenotype) {
     Ranking r;
     sorter->rank(pop, RunState{}, r);
     const Ranking before = r;
-    long pairs = 0;
-    const long read = detail::Antibody(rate).apply(pop, f.problem.layout(), r, pairs);
+    detail::PairWork w;
+    detail::Antibody(rate).apply(pop, f.problem.layout(), r, w);
     // Every pair, then the cluster's distances to the dominant one; each reads 1..genes genes.
-    EXPECT_EQ(pairs, 10 * 9 / 2 + 9);
-    EXPECT_GE(read, pairs);
-    EXPECT_LE(read, pairs * f.problem.layout().genes());
+    EXPECT_EQ(w.pairs, 10 * 9 / 2 + 9);
+    EXPECT_GE(w.genes, w.pairs);
+    EXPECT_LE(w.genes, w.pairs * f.problem.layout().genes());
     const int demoted = std::max(1, static_cast<int>(std::lround(rate * 10)));
     // The clones but their best-ranked one sink to the end; the others keep their order.
     int sunk = 0;
