@@ -17,3 +17,8 @@ target_link_libraries(evoprog_operator_rates PRIVATE evoprog fmt::fmt)
 add_executable(evoprog_eval_rates ${CMAKE_CURRENT_SOURCE_DIR}/tools/eval_rates.cpp)
 target_link_libraries(evoprog_eval_rates PRIVATE evoprog fmt::fmt evoprog_warnings)
 target_compile_definitions(evoprog_eval_rates PRIVATE EVOPROG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# One evaluation's wall time against its model time, smoother by smoother and
+# layout by layout (docs/speed.md).
+add_executable(evoprog_layout_rates ${CMAKE_CURRENT_SOURCE_DIR}/tools/layout_rates.cpp)
+target_link_libraries(evoprog_layout_rates PRIVATE evoprog fmt::fmt evoprog_warnings)
+target_compile_definitions(evoprog_layout_rates PRIVATE EVOPROG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

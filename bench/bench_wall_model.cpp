@@ -3,9 +3,12 @@
 // under the model clock to 10 ms of model time; the wall median over the model
 // median per genome and map. Counters: the worst and median ratio and the share
 // within 20 %; the label names the worst genome. /calibrated:0 at the
-// reference rates, /calibrated:1 at this machine's (calibrate(), as `evolve
-// --calibrate`). EVOPROG_WALL_GENOMES (200 by default) sets the genomes. Run
-// on a quiet machine:
+// reference rates, /calibrated:1 at this machine's (calibrate() on the
+// default scenario), /calibrated:2 at each map's (calibrate({map}), as
+// `evolve --calibrate` gives a planner evolved for that map). EVOPROG_WALL_GENOMES (200 by default) sets the genomes;
+// EVOPROG_WALL_ROWS=FILE writes every row as CSV (genome, map, wall, model,
+// ratio, evaluations, probe), to compare sweeps genome by genome. Run on a
+// quiet machine:
 //   build/bench/evoprog_bench --benchmark_filter=WallVsModel
 #include <benchmark/benchmark.h>
 
@@ -49,9 +52,10 @@ double share_within_20pct(const std::vector<double>& ratios) {
          static_cast<double>(std::max<std::size_t>(1, ratios.size()));
 }
 
-/// The sweep at the reference rates (state.range(0) = 0) or at this
-/// machine's, measured by calibrate() before it (1: what `evolve --calibrate`
-/// gives a planner).
+/// The sweep at the reference rates (state.range(0) = 0), at this machine's
+/// measured by calibrate() on the default scenario before it (1), or at the
+/// rates calibrate({map}) measures on each map (2: what `evolve --calibrate`
+/// gives a planner evolved there; the maps one after the other).
 void BM_WallVsModel(benchmark::State& state) {
   WallModelOptions opt;
   if (const char* g = std::getenv("EVOPROG_WALL_GENOMES")) opt.genomes = std::max(1, std::atoi(g));
@@ -63,7 +67,26 @@ void BM_WallVsModel(benchmark::State& state) {
     state.counters["operator_scale"] = opt.rates.operator_scale;
     state.counters["call_scale"] = opt.rates.call();
   }
-  for (auto _ : state) rows = wall_model_sweep(missions, opt);
+  for (auto _ : state) {
+    if (state.range(0) == 2) {
+      rows.clear();
+      for (const auto& mission : missions) {
+        WallModelOptions one = opt;
+        one.rates = calibrate({mission.second}).rates;
+        const auto r = wall_model_sweep({mission}, one);
+        rows.insert(rows.end(), r.begin(), r.end());
+      }
+    } else {
+      rows = wall_model_sweep(missions, opt);
+    }
+  }
+  if (const char* f = std::getenv("EVOPROG_WALL_ROWS")) {
+    std::string csv = "genome,map,wall_s,model_s,ratio,evaluations,probe_ratio\n";
+    for (const auto& r : rows)
+      csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", genome_to_hex(r.genome), r.scenario,
+                         r.wall_median_s, r.model_median_s, r.ratio, r.mean_evaluations, r.probe_ratio);
+    write_file_atomic(f, csv);
+  }
   std::vector<double> ratios;
   const WallModelRow* worst = nullptr;
   for (const auto& r : rows) {
@@ -90,6 +113,6 @@ void BM_WallVsModel(benchmark::State& state) {
     state.SetLabel(fmt::format("worst {} on {}: wall {:.2f} ms, model {:.2f} ms", genome_to_hex(worst->genome),
                                worst->scenario, worst->wall_median_s * 1e3, worst->model_median_s * 1e3));
 }
-BENCHMARK(BM_WallVsModel)->Arg(0)->Arg(1)->ArgName("calibrated")->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_WallVsModel)->Arg(0)->Arg(1)->Arg(2)->ArgName("calibrated")->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

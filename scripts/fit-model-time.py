@@ -31,8 +31,9 @@ import sys
 
 import numpy as np
 
-# The fixed part of an evaluation as built (include/evoprog/search/problem.hpp).
-EVALUATION_OVERHEAD_S = 40e-9
+# The fixed part of an evaluation as built (include/evoprog/search/problem.hpp),
+# for rows without call_s (the rows of evoprog_model_rows before 2026-12-22).
+EVALUATION_OVERHEAD_S = 268e-9
 COUNTS = ["evaluations", "threat_pairs", "radar_terms", "table", "heuristic_genes", "antibody_pairs", "pair_genes",
           "clone_pairs", "repair"]
 # Rpar's rates as built (include/evoprog/planner/engine.hpp), which "repair" scales.
@@ -49,7 +50,8 @@ def main(path):
     probe = col("probe_ratio")
     wall = col("wall_s") * np.median(probe) / probe
     evals = col("evaluations")
-    static = evals * (col("reference_evaluation_s") - EVALUATION_OVERHEAD_S)
+    static = (evals * col("reference_evaluation_s") - col("call_s") if "call_s" in rows[0] else
+              evals * (col("reference_evaluation_s") - EVALUATION_OVERHEAD_S))
     counts = {c: col(c) for c in COUNTS if c not in ("table", "repair")}
     counts["table"] = col("individuals") * col("individual_s")
     counts["repair"] = (col("repair_genes") * REPAIR_GENE_S + col("repair_moves") * REPAIR_MOVE_S

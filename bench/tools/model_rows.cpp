@@ -1,20 +1,25 @@
 // The data behind the rates of model time (docs/speed.md "Wall time against
-// model time"): random genomes (the same draws as BM_WallVsModel) on Cases 1-4
-// and three of the paper's maps, each run under the model clock to 10 ms of
-// model time, 3 seeds after one untimed run; one CSV row per run with its wall
-// time and every count model time is made of. scripts/fit-model-time.py fits
-// the operator rates to them.
-//   build/bin/evoprog_model_rows [GENOMES=160] > rows.csv
+// model time"): random genomes (draw 1 is BM_WallVsModel's) on Cases 1-4 and
+// three of the paper's maps (with ALL, every one of them, as the sweep), each
+// run under the model clock to 10 ms of model time, 3 seeds after one untimed
+// run; one CSV row per run with its wall time and every count model time is
+// made of. scripts/fit-model-time.py fits the operator rates to them,
+// scripts/fit-evaluation-rates.py --runs the evaluation's (on another draw
+// than the sweep's, which then checks them).
+//   build/bin/evoprog_model_rows [GENOMES=160] [DRAW=1] [ALL] > rows.csv
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "evoprog/bench/latency.hpp"
 #include "evoprog/core/memory.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
+#include "evoprog/path/smoother.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/scenario/generator.hpp"
@@ -24,19 +29,27 @@ int main(int argc, char** argv) {
   using namespace evoprog;
   keep_freed_memory();  // as the CLI does
   const int genomes = argc > 1 ? std::max(1, std::atoi(argv[1])) : 160;
+  const std::uint64_t draw = argc > 2 ? static_cast<std::uint64_t>(std::max(1, std::atoi(argv[2]))) : 1;
+  const bool all = argc > 3 && std::string(argv[3]) == "ALL";
   std::vector<std::shared_ptr<const CostModel>> maps;
   const auto add = [&maps](Scenario s) {
     maps.push_back(make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(std::move(s)))));
   };
   for (const char* c : {"case1", "case2", "case3", "case4"}) add(generate_preset(c, 1));
-  for (const char* m : {"terrain-1", "density-dense", "random-1"})
-    add(load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, m)));
+  std::vector<std::string> paper = {"terrain-1", "density-dense", "random-1"};
+  if (all) {
+    paper.clear();
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(EVOPROG_SOURCE_DIR) / "data/paper"))
+      if (e.path().extension() == ".json") paper.push_back(e.path().stem().string());
+    std::sort(paper.begin(), paper.end());
+  }
+  for (const auto& m : paper) add(load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, m)));
   fmt::print(
       "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
       "individual_s,antibody_pairs,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,"
-      "radar_terms,m,sites,zones,probe_ratio\n");
+      "radar_terms,m,sites,zones,probe_ratio,n,smoother,operator_s,call_s\n");
   for (int g = 0; g < genomes; ++g) {
-    const std::uint64_t genome = wall_model_genome(1, g);
+    const std::uint64_t genome = wall_model_genome(draw, g);
     const PlannerSpec spec = decode(genome);
     const double probe = wall_model_probe();  // the machine's speed now (drift)
     for (const auto& cost : maps) {
@@ -48,12 +61,15 @@ int main(int argc, char** argv) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (seed == 0) continue;  // the untimed first run
         const ModelWork& w = p.model_work();
-        fmt::print("{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{},{},{},{:.6g}\n",
-                   genome_to_hex(genome), sc.name, seed, wall, p.model_time_s(), p.evaluations(),
-                   p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.individual_s,
-                   w.antibody_pairs, w.pair_genes, w.clone_pairs, w.repair.genes, w.repair.moves, p.generation(),
-                   p.path_work().threat_pairs, p.path_work().radar_terms, p.problem().layout().m,
-                   sc.radars.size() + sc.missiles.size(), sc.no_fly_zones.size(), probe);
+        fmt::print(
+            "{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{},{},{},{:.6g},{},{},{:.6g},{:.6g}"
+            "\n",
+            genome_to_hex(genome), sc.name, seed, wall, p.model_time_s(), p.evaluations(),
+            p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.individual_s, w.antibody_pairs,
+            w.pair_genes, w.clone_pairs, w.repair.genes, w.repair.moves, p.generation(), p.path_work().threat_pairs,
+            p.path_work().radar_terms, p.problem().layout().m, sc.radars.size() + sc.missiles.size(),
+            sc.no_fly_zones.size(), probe, p.problem().layout().n, to_string(p.problem().smoother().kind()),
+            w.reference_s(), p.call_model_s());
       }
     }
     std::fflush(stdout);

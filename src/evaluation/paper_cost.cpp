@@ -270,16 +270,21 @@ double PaperCost::reference_evaluation_s(int m) const {
   const Scenario& sc = mission_->scenario();
   const double sites = static_cast<double>(sc.radars.size() + sc.missiles.size());
   const double zones = static_cast<double>(sc.no_fly_zones.size());
-  return (6.8e-9 + 0.37e-9 * sites + 0.15e-9 * zones) * m;
+  // Fitted with the other rates of an evaluation to the wall time of planner
+  // runs (scripts/fit-evaluation-rates.py, docs/speed.md "The evaluation's
+  // rates fitted to planner runs"; 6.8, 0.37 and 0.15 ns before, from
+  // microbenchmarks on the Zen 4, before the culling's chunk boxes got cheaper).
+  return (4.23e-9 + 0.087e-9 * sites + 0.16e-9 * zones) * m;
 }
 
 double PaperCost::reference_work_s(const PathWork& w) const {
   // Per waypoint tested against a threat (a chunk near a site or zone: the
   // distance or rectangle test, a branch the path makes unpredictable) and per
   // radar term computed (the mask lookup, attitude, RCS, detection
-  // probability); fitted with the operator rates to the wall time of random
-  // genomes (docs/speed.md "The model counts where the path flies").
-  return 5.4e-9 * static_cast<double>(w.threat_pairs) + 18.6e-9 * static_cast<double>(w.radar_terms);
+  // probability); fitted with the other rates of an evaluation
+  // (scripts/fit-evaluation-rates.py; 5.4 and 18.6 ns before, docs/speed.md
+  // "The model counts where the path flies").
+  return 6.0e-9 * static_cast<double>(w.threat_pairs) + 28.5e-9 * static_cast<double>(w.radar_terms);
 }
 
 void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) const {

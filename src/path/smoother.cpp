@@ -529,11 +529,11 @@ double reference_smooth_s(SmootherKind kind, int num_points, int m) {
   switch (kind) {
     case SmootherKind::Bezier:
     case SmootherKind::Rts:
-      return 0.22e-9 * n * w;
+      return 0.23e-9 * n * w;
     case SmootherKind::BSpline:
-      return 2.5e-9 * w;
+      return 3.2e-9 * w;
     case SmootherKind::TangentCircle:
-      return 20e-9 * w;
+      return 18.6e-9 * w;
     case SmootherKind::Polyline:
       return 0;
   }

@@ -27,7 +27,7 @@ TEST(ModelTime, AnEvaluationCostsItsSmootherAndCostModel) {
   const auto cost = cost_of(default_scenario());
   const Problem bspline(cost, 60, SmootherKind::BSpline), bezier(cost, 60, SmootherKind::Bezier);
   const Layout& L = bspline.layout();
-  EXPECT_DOUBLE_EQ(bspline.reference_evaluation_s(), kEvaluationOverheadS + 2e-9 * L.n +
+  EXPECT_DOUBLE_EQ(bspline.reference_evaluation_s(), kEvaluationOverheadS + kDecodeSPerControlPoint * L.n +
                                                          reference_smooth_s(SmootherKind::BSpline, L.n + 2, L.m) +
                                                          cost->reference_evaluation_s(L.m));
   // The Bezier curve applies a dense m × N matrix: dearer than the B-spline's
@@ -46,7 +46,7 @@ TEST(ModelTime, ThreatsCostTime) {
   open.no_fly_zones.clear();
   const auto with = cost_of(default_scenario()), without = cost_of(open);
   EXPECT_GT(with->reference_evaluation_s(70), without->reference_evaluation_s(70));
-  EXPECT_DOUBLE_EQ(without->reference_evaluation_s(70), 70 * 6.8e-9);
+  EXPECT_DOUBLE_EQ(without->reference_evaluation_s(70), 70 * 4.23e-9);
 }
 
 TEST(ModelTime, APathThroughThreatsCostsMoreThanOneAroundThem) {

@@ -40,7 +40,7 @@ class CostModel {
   /// evaluation adds (docs/programmer.md "Time"), what the model's own
   /// work costs on the reference machine; the smoother's is added by Problem.
   /// A model that does not say counts as the paper's on a map without threats.
-  virtual double reference_evaluation_s(int m) const { return 6.8e-9 * m; }
+  virtual double reference_evaluation_s(int m) const { return 4.23e-9 * m; }
   /// Reference time of the path-dependent work that evaluations reported in
   /// Evaluation::work (summed over a run); 0 for a model whose cost does not
   /// depend on where the path flies.

@@ -42,11 +42,12 @@ std::shared_ptr<const Smoother> shared_smoother(SmootherKind kind, int num_point
 
 /// Reference time of one smooth() of N = `num_points` points into m
 /// waypoints (model time, docs/programmer.md "Time"): Bezier and RTS
-/// apply a dense m × N matrix (0.22 ns per entry), the cubic B-spline four
-/// basis terms per waypoint (2.5 ns: 3.1 ns until its column pass, which took
-/// a fifth off BM_Smooth, docs/speed.md "Three passes cheaper"), the
-/// tangent-circle curve its arcs (20 ns per waypoint), the polyline nothing.
-/// Measured by BM_Smooth.
+/// apply a dense m × N matrix (0.23 ns per entry), the cubic B-spline four
+/// basis terms per waypoint (3.2 ns), the tangent-circle curve its arcs
+/// (18.6 ns per waypoint), the polyline nothing. Fitted with the other rates
+/// of an evaluation to the wall time of planner runs
+/// (scripts/fit-evaluation-rates.py, docs/speed.md "The evaluation's rates
+/// fitted to planner runs"; 0.22, 2.5 and 20 ns before, from BM_Smooth).
 double reference_smooth_s(SmootherKind kind, int num_points, int m);
 
 /// "bezier", "bspline", "rts", "tangent-circle", "polyline".

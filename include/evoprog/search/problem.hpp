@@ -28,8 +28,13 @@ Layout make_layout(const Mission& mission, int n, const std::optional<SearchBox>
 
 /// The fixed part of one evaluation's reference time, whatever its size
 /// (calls, scratch set-up, the cost model's per-call work): fitted with the
-/// operator rates to the wall time of random genomes (docs/speed.md).
-inline constexpr double kEvaluationOverheadS = 40e-9;
+/// other rates of an evaluation to the wall time of planner runs
+/// (scripts/fit-evaluation-rates.py; docs/speed.md "The evaluation's rates
+/// fitted to planner runs"; 40 ns before, when the calibration's call scale
+/// came out 3.8-5.5).
+inline constexpr double kEvaluationOverheadS = 268e-9;
+/// Decoding one control point, the other part of a call (2 ns before).
+inline constexpr double kDecodeSPerControlPoint = 0.12e-9;
 
 /// A mission, a smoother and a cost model bound together: decodes and scores
 /// genomes. Read-only after construction, so threads may share it; the scratch
@@ -46,13 +51,13 @@ class Problem {
   const Layout& layout() const { return layout_; }
   const Smoother& smoother() const { return *smoother_; }
   /// Reference time of one evaluate(): a fixed part (kEvaluationOverheadS),
-  /// decoding (2 ns per control point), the smoother's reference_smooth_s and
+  /// decoding (kDecodeSPerControlPoint), the smoother's reference_smooth_s and
   /// the cost model's reference_evaluation_s.
   /// The model time of one evaluation (docs/programmer.md "Time").
   double reference_evaluation_s() const { return reference_evaluation_s_; }
   /// The part of it that does not grow with the waypoints: kEvaluationOverheadS
   /// and decoding (ModelRates::call_scale prices it).
-  double reference_call_s() const { return kEvaluationOverheadS + 2e-9 * layout_.n; }
+  double reference_call_s() const { return kEvaluationOverheadS + kDecodeSPerControlPoint * layout_.n; }
   /// Reference time of path-dependent work (CostModel::reference_work_s).
   double reference_work_s(const PathWork& w) const { return cost_->reference_work_s(w); }
 
