@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "evoprog/bench/latency.hpp"
+#include "evoprog/core/memory.hpp"
 #include "evoprog/planner/calibration.hpp"
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/scenario/generator.hpp"
@@ -57,6 +58,7 @@ double share_within_20pct(const std::vector<double>& ratios) {
 /// rates calibrate({map}) measures on each map (2: what `evolve --calibrate`
 /// gives a planner evolved there; the maps one after the other).
 void BM_WallVsModel(benchmark::State& state) {
+  keep_freed_memory();  // as the CLI does (docs/speed.md "Where the deadline's tail came from")
   WallModelOptions opt;
   if (const char* g = std::getenv("EVOPROG_WALL_GENOMES")) opt.genomes = std::max(1, std::atoi(g));
   const auto missions = sweep_missions();
