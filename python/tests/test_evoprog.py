@@ -5,6 +5,7 @@ import csv
 import json
 import os
 import pathlib
+import platform
 import subprocess
 import sys
 
@@ -179,7 +180,8 @@ def test_plan_stop_callback_ends_the_run():
 
 
 def test_keep_freed_memory_runs():
-    assert evoprog.keep_freed_memory() in (True, False)
+    # True on glibc (it returned False there until 2026-12-22, doing nothing).
+    assert evoprog.keep_freed_memory() is (platform.libc_ver()[0] == "glibc")
     assert evoprog.plan(planner="ga", seed=1, max_generations=2).generations == 2
 
 

@@ -1,5 +1,10 @@
 #include "evoprog/core/memory.hpp"
 
+// <cstdlib> brings <features.h>, which defines __GLIBC__: without a libc
+// header before the test below, it was never true and the function did
+// nothing (until 2026-12-22; docs/speed.md "keep_freed_memory() did nothing").
+#include <cstdlib>
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
