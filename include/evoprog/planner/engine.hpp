@@ -44,7 +44,10 @@ enum class ClockKind { Wall, Model };
 /// depends on the planner's operators and its genes), a gene drawn by
 /// heuristic_individual, an antibody distance between two individuals and
 /// each gene it reads, a forbid-clones comparison of two individuals.
-inline constexpr double kModelSecondsPerHeuristicGene = 21e-9;
+/// A heuristic gene: 15 ns since keep_freed_memory() works (21 ns before,
+/// fitted to runs that faulted their pages in again; docs/speed.md
+/// "keep_freed_memory() did nothing").
+inline constexpr double kModelSecondsPerHeuristicGene = 15e-9;
 /// The antibody's distances stop once they are decided (genes_near): a
 /// rate per distance and per gene read, fitted by
 /// build/bin/evoprog_operator_rates with scripts/fit-operator-rates.py
