@@ -16,7 +16,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,7 @@
 #include "evoprog/planner/genome.hpp"
 #include "evoprog/scenario/generator.hpp"
 #include "evoprog/scenario/io.hpp"
+#include "maps.hpp"
 
 namespace {
 
@@ -33,16 +33,10 @@ using namespace evoprog;
 
 std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>> sweep_missions() {
   std::vector<std::pair<std::string, std::shared_ptr<const CostModel>>> out;
-  const auto add = [&out](Scenario s) {
-    auto sc = std::make_shared<const Scenario>(std::move(s));
+  for (const auto& name : bench_maps::sweep_map_names()) {
+    auto sc = std::make_shared<const Scenario>(bench_maps::scenario_named(name));
     out.emplace_back(sc->name, make_cost_model(std::make_shared<const Mission>(sc)));
-  };
-  for (const char* c : {"case1", "case2", "case3", "case4"}) add(generate_preset(c, 1));
-  std::vector<std::filesystem::path> maps;
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(EVOPROG_SOURCE_DIR) / "data/paper"))
-    if (e.path().extension() == ".json") maps.push_back(e.path());
-  std::sort(maps.begin(), maps.end());
-  for (const auto& m : maps) add(load_scenario(m.string()));
+  }
   return out;
 }
 

@@ -31,9 +31,10 @@ import sys
 
 import numpy as np
 
-# The fixed part of an evaluation as built (include/evoprog/search/problem.hpp),
-# for rows without call_s (the rows of evoprog_model_rows before 2026-12-22).
-EVALUATION_OVERHEAD_S = 268e-9
+# The fixed part of an evaluation in rows without call_s: those of
+# evoprog_model_rows before 2026-12-22, built with a fixed part of 40 ns (newer
+# rows give each run's fixed part, call_s, include/evoprog/search/problem.hpp).
+EVALUATION_OVERHEAD_S = 40e-9
 COUNTS = ["evaluations", "threat_pairs", "radar_terms", "table", "heuristic_genes", "antibody_pairs", "pair_genes",
           "clone_pairs", "repair"]
 # Rpar's rates as built (include/evoprog/planner/engine.hpp), which "repair" scales.

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../maps.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/planner/calibration.hpp"
 #include "evoprog/scenario/generator.hpp"
@@ -24,15 +25,13 @@ namespace {
 
 evoprog::Scenario map_named(const std::string& name) {
   using namespace evoprog;
-  if (name == "default") return default_scenario();
   if (name == "default-no-threats") {
     Scenario s = default_scenario();
     s.radars.clear(), s.missiles.clear(), s.no_fly_zones.clear();
     s.name = name;
     return s;
   }
-  if (name.starts_with("case")) return generate_preset(name, 1);
-  return load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, name));
+  return bench_maps::scenario_named(name);
 }
 
 }  // namespace

@@ -16,17 +16,15 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "../maps.hpp"
 #include "evoprog/core/memory.hpp"
 #include "evoprog/core/rng.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/operators/init.hpp"
 #include "evoprog/path/smoother.hpp"
-#include "evoprog/scenario/generator.hpp"
-#include "evoprog/scenario/io.hpp"
 #include "evoprog/search/problem.hpp"
 
 int main(int argc, char** argv) {
@@ -34,22 +32,12 @@ int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   keep_freed_memory();
   std::vector<std::string> names(argv + 1, argv + argc);
-  if (names.empty()) {
-    names = {"case1", "case2", "case3", "case4"};
-    std::vector<std::string> paper;
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(EVOPROG_SOURCE_DIR) / "data/paper"))
-      if (e.path().extension() == ".json") paper.push_back(e.path().stem().string());
-    std::sort(paper.begin(), paper.end());
-    names.insert(names.end(), paper.begin(), paper.end());
-  }
+  if (names.empty()) names = bench_maps::sweep_map_names();
   fmt::print(
       "map,sites,zones,smoother,per,n,m,kind,wall_ns,reference_ns,ratio,call_ns,smooth_ns,cost_ns,threat_pairs,"
       "radar_terms\n");
   for (const auto& name : names) {
-    const Scenario sc = name == "default" ? default_scenario()
-                        : name.starts_with("case")
-                            ? generate_preset(name, 1)
-                            : load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, name));
+    const Scenario sc = bench_maps::scenario_named(name);
     const auto cost = make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(sc)));
     const double d = cost->mission().length() / cost->mission().unit();
     for (const SmootherKind kind :

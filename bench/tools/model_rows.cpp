@@ -12,18 +12,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "../maps.hpp"
 #include "evoprog/bench/latency.hpp"
 #include "evoprog/core/memory.hpp"
 #include "evoprog/evaluation/cost_model.hpp"
 #include "evoprog/path/smoother.hpp"
 #include "evoprog/planner/engine.hpp"
 #include "evoprog/planner/genome.hpp"
-#include "evoprog/scenario/generator.hpp"
-#include "evoprog/scenario/io.hpp"
 
 int main(int argc, char** argv) {
   using namespace evoprog;
@@ -35,15 +33,10 @@ int main(int argc, char** argv) {
   const auto add = [&maps](Scenario s) {
     maps.push_back(make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(std::move(s)))));
   };
-  for (const char* c : {"case1", "case2", "case3", "case4"}) add(generate_preset(c, 1));
-  std::vector<std::string> paper = {"terrain-1", "density-dense", "random-1"};
-  if (all) {
-    paper.clear();
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(EVOPROG_SOURCE_DIR) / "data/paper"))
-      if (e.path().extension() == ".json") paper.push_back(e.path().stem().string());
-    std::sort(paper.begin(), paper.end());
-  }
-  for (const auto& m : paper) add(load_scenario(fmt::format("{}/data/paper/{}.json", EVOPROG_SOURCE_DIR, m)));
+  const std::vector<std::string> names =
+      all ? bench_maps::sweep_map_names()
+          : std::vector<std::string>{"case1", "case2", "case3", "case4", "terrain-1", "density-dense", "random-1"};
+  for (const auto& name : names) add(bench_maps::scenario_named(name));
   fmt::print(
       "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
       "individual_s,antibody_pairs,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,"
