@@ -7,6 +7,7 @@
 // scripts/fit-evaluation-rates.py --runs the evaluation's (on another draw
 // than the sweep's, which then checks them).
 //   build/bin/evoprog_model_rows [GENOMES=160] [DRAW=1] [ALL] > rows.csv
+//   build/bin/evoprog_model_rows 0xGENOME,0xGENOME,... [ALL] > rows.csv  (these genomes)
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -26,9 +27,25 @@
 int main(int argc, char** argv) {
   using namespace evoprog;
   keep_freed_memory();  // as the CLI does
-  const int genomes = argc > 1 ? std::max(1, std::atoi(argv[1])) : 160;
-  const std::uint64_t draw = argc > 2 ? static_cast<std::uint64_t>(std::max(1, std::atoi(argv[2]))) : 1;
-  const bool all = argc > 3 && std::string(argv[3]) == "ALL";
+  // Either a count of random genomes and their draw, or a list of genomes.
+  std::vector<std::uint64_t> listed;
+  int next = 1;
+  if (argc > 1 && std::string(argv[1]).starts_with("0x")) {
+    const std::string list = argv[1];
+    for (std::size_t at = 0; at < list.size();) {
+      const std::size_t end = std::min(list.find(',', at), list.size());
+      listed.push_back(parse_genome(list.substr(at, end - at)));
+      at = end + 1;
+    }
+    next = 2;
+  }
+  const int genomes = !listed.empty() ? static_cast<int>(listed.size())
+                      : argc > 1      ? std::max(1, std::atoi(argv[1]))
+                                      : 160;
+  const std::uint64_t draw =
+      listed.empty() && argc > 2 ? static_cast<std::uint64_t>(std::max(1, std::atoi(argv[2]))) : 1;
+  if (listed.empty()) next = 3;
+  const bool all = argc > next && std::string(argv[next]) == "ALL";
   std::vector<std::shared_ptr<const CostModel>> maps;
   const auto add = [&maps](Scenario s) {
     maps.push_back(make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(std::move(s)))));
@@ -40,9 +57,9 @@ int main(int argc, char** argv) {
   fmt::print(
       "genome,map,seed,wall_s,model_s,evaluations,reference_evaluation_s,individuals,heuristic_genes,"
       "individual_s,antibody_pairs,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,"
-      "radar_terms,m,sites,zones,probe_ratio,n,smoother,operator_s,call_s\n");
+      "radar_terms,m,sites,zones,probe_ratio,n,smoother,operator_s,call_s,ranked,rank_s,sort\n");
   for (int g = 0; g < genomes; ++g) {
-    const std::uint64_t genome = wall_model_genome(draw, g);
+    const std::uint64_t genome = listed.empty() ? wall_model_genome(draw, g) : listed[static_cast<std::size_t>(g)];
     const PlannerSpec spec = decode(genome);
     const double probe = wall_model_probe();  // the machine's speed now (drift)
     for (const auto& cost : maps) {
@@ -55,14 +72,15 @@ int main(int argc, char** argv) {
         if (seed == 0) continue;  // the untimed first run
         const ModelWork& w = p.model_work();
         fmt::print(
-            "{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{},{},{},{:.6g},{},{},{:.6g},{:.6g}"
+            "{},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{:.6g},{},{},{},{},{},{},{},{},{},{},{},{:.6g},{},{},{:.6g},{:.6g},"
+            "{},{:.6g},{}"
             "\n",
             genome_to_hex(genome), sc.name, seed, wall, p.model_time_s(), p.evaluations(),
             p.problem().reference_evaluation_s(), w.individuals, w.heuristic_genes, w.individual_s, w.antibody_pairs,
             w.pair_genes, w.clone_pairs, w.repair.genes, w.repair.moves, p.generation(), p.path_work().threat_pairs,
             p.path_work().radar_terms, p.problem().layout().m, sc.radars.size() + sc.missiles.size(),
             sc.no_fly_zones.size(), probe, p.problem().layout().n, to_string(p.problem().smoother().kind()),
-            w.reference_s(), p.call_model_s());
+            w.reference_s(), p.call_model_s(), w.ranked, w.rank_s, static_cast<int>(spec.sort));
       }
     }
     std::fflush(stdout);

@@ -39,25 +39,36 @@ int migrant_count(double rate, int size) {
   return std::clamp(static_cast<int>(std::lround(rate * size)), 1, size - 1);
 }
 
-void ring_migration(std::span<Population* const> pops, int count, const Sorter& sorter, const RunState& st,
-                    Ranking& scratch) {
+long ring_migration(std::span<Population* const> pops, int count, const Sorter& sorter, const RunState& st,
+                    MigrationScratch& scratch) {
   const int p = static_cast<int>(pops.size());
-  if (p < 2 || count <= 0) return;
-  // Take every population's migrants first, so that one generation moves each
-  // individual by one step of the ring only.
-  std::vector<std::vector<Individual>> migrants(p);
+  if (p < 2 || count <= 0) return 0;
+  // Every population's order and migrants first, so that one generation moves
+  // each individual by one step of the ring only. A population receives after
+  // it was ranked and is not ranked again: it has not changed in between, so
+  // its order is the one a second rank would give (the sorts are deterministic).
+  scratch.orders.resize(static_cast<std::size_t>(p));
+  scratch.migrants.resize(static_cast<std::size_t>(p));
+  long ranked = 0;
   for (int i = 0; i < p; ++i) {
-    sorter.rank(*pops[i], st, scratch);
-    const int c = std::min(count, static_cast<int>(pops[i]->size()) - 1);
-    for (int k = 0; k < c; ++k) migrants[i].push_back((*pops[i])[scratch.order[k]]);
+    const Population& pop = *pops[i];
+    sorter.rank(pop, st, scratch.ranking);
+    ranked += static_cast<long>(pop.size());
+    scratch.orders[i].assign(scratch.ranking.order.begin(), scratch.ranking.order.end());
+    const int c = std::max(0, std::min(count, static_cast<int>(pop.size()) - 1));
+    auto& out = scratch.migrants[i];
+    out.resize(static_cast<std::size_t>(c));  // assigned below: the genes keep their capacity
+    for (int k = 0; k < c; ++k) out[k] = pop[scratch.ranking.order[k]];
   }
   for (int i = 0; i < p; ++i) {
-    Population& dst = *pops[(i + 1) % p];
-    sorter.rank(dst, st, scratch);
+    const int j = (i + 1) % p;
+    Population& dst = *pops[j];
+    const std::vector<int>& order = scratch.orders[j];
     const int n = static_cast<int>(dst.size());
-    const int c = std::min(static_cast<int>(migrants[i].size()), n - 1);
-    for (int k = 0; k < c; ++k) dst[scratch.order[n - 1 - k]] = migrants[i][k];
+    const int c = std::min(static_cast<int>(scratch.migrants[i].size()), n - 1);
+    for (int k = 0; k < c; ++k) dst[order[n - 1 - k]] = scratch.migrants[i][k];
   }
+  return ranked;
 }
 
 double maps_progress(double progress, int j, int p) {

@@ -94,11 +94,20 @@ void reinitialise(Population& pop, int keep, const Problem& problem, Rng& rng, c
 void adjust_population(Population& pop, const Ranking& r, const Problem& problem, Rng& rng, const Evaluator& eval);
 /// Migrants per population: 0 when rate = 0, else max(1, round(rate * size)) (at most size - 1).
 int migrant_count(double rate, int size);
+/// What ring_migration keeps between generations, so that it allocates
+/// nothing once it has run: each population's order and its migrants.
+struct MigrationScratch {
+  Ranking ranking;
+  std::vector<std::vector<int>> orders;
+  std::vector<std::vector<Individual>> migrants;
+};
 /// Ring migration: each population in `pops` sends copies of its `count` best
 /// individuals to the next one (the last to the first), where they replace the
-/// `count` worst. Migrants are taken before any population receives.
-void ring_migration(std::span<Population* const> pops, int count, const Sorter& sorter, const RunState& st,
-                    Ranking& scratch);
+/// `count` worst. Migrants are taken before any population receives, and each
+/// population is ranked once (a population is unchanged until it receives).
+/// Returns the individuals ranked (model time, ModelWork::ranked).
+long ring_migration(std::span<Population* const> pops, int count, const Sorter& sorter, const RunState& st,
+                    MigrationScratch& scratch);
 /// Island model period (generations between migrations).
 inline constexpr int kIslandPeriod = 5;
 /// MAPS: the progress t/T seen by population j of p: (t/T)^γ_j with

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "operators_internal.hpp"
@@ -86,20 +87,24 @@ class NonDominatedSort final : public Sorter {
 
   void rank(std::span<const Individual> pop, const RunState&, Ranking& r) const override {
     const int n = static_cast<int>(pop.size());
-    std::vector<Obj> obj(n);
+    std::vector<Obj>& obj = obj_;
+    std::vector<int>& front = front_;
+    obj.resize(n);
     for (int i = 0; i < n; ++i) obj[i] = objectives(pop[i].eval);
-    std::vector<int> front(n, 0);
-    if (feasible_first_) {
-      std::vector<int> feas, infeas;
-      for (int i = 0; i < n; ++i) (feasible(pop[i].eval) ? feas : infeas).push_back(i);
-      const int fronts = nondominated_fronts(obj, feas, 0, front);
-      nondominated_fronts(obj, infeas, fronts, front);
-    } else {
-      std::vector<int> all(n);
-      std::iota(all.begin(), all.end(), 0);
-      nondominated_fronts(obj, all, 0, front);
-    }
-    const std::vector<double> crowd = crowding(obj, front);
+    front.assign(n, 0);
+    // The individuals to sort: all, or the feasible ones and then the rest.
+    ids_.clear();
+    for (int i = 0; i < n; ++i)
+      if (!feasible_first_ || feasible(pop[i].eval)) ids_.push_back(i);
+    const auto feasible_end = ids_.end() - ids_.begin();
+    if (feasible_first_)
+      for (int i = 0; i < n; ++i)
+        if (!feasible(pop[i].eval)) ids_.push_back(i);
+    const std::span<int> ids(ids_);
+    const int fronts = nondominated_fronts(obj, ids.first(static_cast<std::size_t>(feasible_end)), 0, front);
+    nondominated_fronts(obj, ids.subspan(static_cast<std::size_t>(feasible_end)), fronts, front);
+    crowding(obj, front);
+    const std::vector<double>& crowd = crowd_;
     sort_order(
         n,
         [&](int a, int b) {
@@ -128,65 +133,62 @@ class NonDominatedSort final : public Sorter {
     return a[0] <= b[0] && a[1] <= b[1] && (a[0] < b[0] || a[1] < b[1]);
   }
 
-  /// Deb's fast non-dominated sort of the individuals `ids`: front[i] = offset +
-  /// its front; returns offset + the number of fronts.
-  static int nondominated_fronts(const std::vector<Obj>& obj, const std::vector<int>& ids, int offset,
-                                 std::vector<int>& front) {
-    const int m = static_cast<int>(ids.size());
-    if (m == 0) return offset;
-    std::vector<std::vector<int>> dominated(m);  // S_p, as places in ids
-    std::vector<int> count(m, 0);                // n_p
-    std::vector<int> current;
-    for (int p = 0; p < m; ++p) {
-      for (int q = 0; q < m; ++q) {
-        if (p == q) continue;
-        if (dominates(obj[ids[p]], obj[ids[q]]))
-          dominated[p].push_back(q);
-        else if (dominates(obj[ids[q]], obj[ids[p]]))
-          ++count[p];
-      }
-      if (count[p] == 0) current.push_back(p);
+  /// The non-dominated fronts of the individuals `ids` (those of Deb's fast
+  /// non-dominated sort, which compares every pair): front[i] = offset + its
+  /// front; returns offset + the number of fronts. With two objectives a sweep
+  /// in lexicographic order finds them in O(m log m) (Jensen 2003, "Reducing
+  /// the run-time complexity of multiobjective EAs"): a front's members in that
+  /// order have a non-increasing V, so only its latest member can dominate
+  /// the next point, and the fronts that do form a prefix, found by binary
+  /// search. (Deb's O(m^2) sort took 0.88 ms for 400 individuals, this one
+  /// 18 µs: docs/speed.md "The sorts' ranks".) Reorders `ids`.
+  int nondominated_fronts(const std::vector<Obj>& obj, std::span<int> ids, int offset, std::vector<int>& front) const {
+    if (ids.empty()) return offset;
+    std::sort(ids.begin(), ids.end(), [&](int a, int b) { return obj[a] < obj[b]; });
+    latest_.clear();  // the latest member of each front so far
+    for (int i : ids) {
+      const auto it =
+          std::partition_point(latest_.begin(), latest_.end(), [&](const Obj& l) { return dominates(l, obj[i]); });
+      front[i] = offset + static_cast<int>(it - latest_.begin());
+      if (it == latest_.end())
+        latest_.push_back(obj[i]);
+      else
+        *it = obj[i];
     }
-    int f = offset;
-    std::vector<int> next;
-    while (!current.empty()) {
-      next.clear();
-      for (int p : current) {
-        front[ids[p]] = f;
-        for (int q : dominated[p])
-          if (--count[q] == 0) next.push_back(q);
-      }
-      current.swap(next);
-      ++f;
-    }
-    return f;
+    return offset + static_cast<int>(latest_.size());
   }
 
-  /// Crowding distance of every individual within its front (boundary points: +inf).
-  static std::vector<double> crowding(const std::vector<Obj>& obj, const std::vector<int>& front) {
+  /// Crowding distance of every individual within its front (boundary points:
+  /// +inf), into crowd_.
+  void crowding(const std::vector<Obj>& obj, const std::vector<int>& front) const {
     const int n = static_cast<int>(obj.size());
-    std::vector<double> d(n, 0.0);
-    std::vector<int> idx(n);
-    std::iota(idx.begin(), idx.end(), 0);
-    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return front[a] < front[b]; });
+    std::vector<double>& d = crowd_;
+    d.assign(n, 0.0);
+    idx_.resize(n);
+    std::iota(idx_.begin(), idx_.end(), 0);
+    std::stable_sort(idx_.begin(), idx_.end(), [&](int a, int b) { return front[a] < front[b]; });
     for (int begin = 0; begin < n;) {
       int end = begin;
-      while (end < n && front[idx[end]] == front[idx[begin]]) ++end;
-      std::vector<int> mem(idx.begin() + begin, idx.begin() + end);
+      while (end < n && front[idx_[end]] == front[idx_[begin]]) ++end;
+      mem_.assign(idx_.begin() + begin, idx_.begin() + end);
       for (int k = 0; k < 2; ++k) {
-        std::stable_sort(mem.begin(), mem.end(), [&](int a, int b) { return obj[a][k] < obj[b][k]; });
-        d[mem.front()] = kInf;
-        d[mem.back()] = kInf;
-        const double span = obj[mem.back()][k] - obj[mem.front()][k];
+        std::stable_sort(mem_.begin(), mem_.end(), [&](int a, int b) { return obj[a][k] < obj[b][k]; });
+        d[mem_.front()] = kInf;
+        d[mem_.back()] = kInf;
+        const double span = obj[mem_.back()][k] - obj[mem_.front()][k];
         if (!(span > 0) || !std::isfinite(span)) continue;
-        for (std::size_t p = 1; p + 1 < mem.size(); ++p) d[mem[p]] += (obj[mem[p + 1]][k] - obj[mem[p - 1]][k]) / span;
+        for (std::size_t p = 1; p + 1 < mem_.size(); ++p)
+          d[mem_[p]] += (obj[mem_[p + 1]][k] - obj[mem_[p - 1]][k]) / span;
       }
       begin = end;
     }
-    return d;
   }
 
   bool count_, feasible_first_, by_fitness_;
+  // Scratch reused by every rank() (a sorter belongs to one planner run, on one thread).
+  mutable std::vector<Obj> obj_, latest_;
+  mutable std::vector<int> front_, ids_, idx_, mem_;
+  mutable std::vector<double> crowd_;
 };
 
 // ---------------------------------------------------------------------------

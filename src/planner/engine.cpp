@@ -32,6 +32,7 @@ struct Planner::Slots {
   int migrants = 0;                                 // Mgrt: individuals per migration
   double decay = 1;                                 // Decy
   Ranking post;                                     // ranking after replacement
+  detail::MigrationScratch migration;               // Mgrt's orders and migrants
   std::vector<Population*> active;                  // populations still evolving
   std::vector<int> active_index;
 };
@@ -43,6 +44,7 @@ Planner::Planner(const PlannerSpec& spec, std::shared_ptr<const CostModel> cost,
   const int n = control_point_count(spec_, ms.length() / ms.unit());
   problem_ = std::make_unique<Problem>(std::move(cost), n, spec_.smoother);
   work_.individual_s = reference_individual_s(spec_, problem_->layout().genes());
+  work_.rank_s = reference_rank_s(spec_, problem_->layout().genes());
   sorter_ = make_sorter(spec_.sort, spec_.sort_param);
   selector_ = make_selector(spec_.selection, spec_.selection_param);
   explorer_ = spec_.explore == ExploreKind::None ? nullptr : make_explorer(spec_.explore, spec_.explore_param);
@@ -281,10 +283,12 @@ void Planner::evolve(Population& pop, int index) {
   if (sl.injection > 0 && !cut(false)) {
     count_heuristic(std::min(sl.injection, size - 1));
     sorter_->rank(pop, st, sl.post);
+    work_.ranked += size;
     detail::inject(pop, sl.post, sl.injection, *problem_, rng_, eval);
   }
   if (sl.pfih && !cut(false)) {
     sorter_->rank(pop, st, sl.post);
+    work_.ranked += size;
     sl.pfih->apply(pop, sl.post, *problem_, eval, better);
   }
 }
@@ -305,15 +309,20 @@ void Planner::between_populations() {
     case Division::Default:
     case Division::Maps:
       // Mgrt every generation along the ring of populations.
-      if (sl.migrants > 0) detail::ring_migration(sl.active, sl.migrants, *sorter_, state_, sl.post);
+      if (sl.migrants > 0)
+        work_.ranked +=
+            static_cast<double>(detail::ring_migration(sl.active, sl.migrants, *sorter_, state_, sl.migration));
       break;
     case Division::Island:
       // Island model: migration only every kIslandPeriod generations, at least one individual.
       if (t % detail::kIslandPeriod == 0)
-        detail::ring_migration(sl.active, std::max(1, sl.migrants), *sorter_, state_, sl.post);
+        work_.ranked += static_cast<double>(
+            detail::ring_migration(sl.active, std::max(1, sl.migrants), *sorter_, state_, sl.migration));
       break;
     case Division::Cegda: {
-      if (sl.migrants > 0) detail::ring_migration(sl.active, sl.migrants, *sorter_, state_, sl.post);
+      if (sl.migrants > 0)
+        work_.ranked +=
+            static_cast<double>(detail::ring_migration(sl.active, sl.migrants, *sorter_, state_, sl.migration));
       if (t % detail::kCegdaPeriod == 0) {
         const detail::Evaluator eval{*problem_, ws_, state_.evaluations, &deadline_};
         const int lost = detail::cegda_compete(sl.active, *problem_, rng_, eval);
@@ -381,6 +390,7 @@ void Planner::ending_cases() {
           break;
         case SimilarAction::Adjust:
           sorter_->rank(pops_[p], state_, sl.post);
+          work_.ranked += static_cast<double>(pops_[p].size());
           detail::adjust_population(pops_[p], sl.post, *problem_, rng_, eval);
           count_heuristic(static_cast<double>(pops_[p].size() / 2));
           ++pop_status_[p].similar_actions;

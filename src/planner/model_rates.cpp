@@ -36,8 +36,10 @@ inline constexpr SlotRate kExplore[] = {
     {1.51e-09, 2.2e-09, 0},           {8.77e-09, -6.56e-10, -2.88e-10}, {0, 0, 0},
     {2.22e-08, 1.08e-09, 0},          {7.22e-09, -3.03e-09, 0},         {-2.75e-08, -2.22e-09, -3.05e-10},
     {-6.74e-08, -3.9e-09, -2.69e-10}, {-6.57e-08, -4.63e-09, -2.79e-10}};
+// The non-dominated sort's row refitted after its O(N log N) fronts (2026-12-22,
+// evoprog_operator_rates 7 on the Zen 5; it was {6.14e-07, 6.7e-10, 6.6e-09}).
 inline constexpr SlotRate kSo[] = {
-    {0, 0, 0}, {6.14e-07, 6.7e-10, 6.6e-09}, {8.14e-08, -1.71e-10, 0}, {7.27e-08, -2.09e-10, 0}};
+    {0, 0, 0}, {9.89e-08, 1.25e-10, 0}, {8.14e-08, -1.71e-10, 0}, {7.27e-08, -2.09e-10, 0}};
 inline constexpr SlotRate kSe[] = {
     {-1.12e-08, 3.82e-10, -3.37e-10}, {0, 0, 0}, {3.62e-08, 5.37e-10, 4.36e-10}, {1.53e-08, -4.18e-11, 0}};
 
@@ -53,7 +55,17 @@ double slot_s(std::span<const SlotRate> table, std::size_t value, double genes, 
   return r.a + r.b * genes + r.c * size;
 }
 
+// BM_Rank (bench/bench_sort.cpp): the penalty sort's rank() per individual,
+// 6.6-7.2 ns at 40-400 individuals; the other sorts cost their kSo row more.
+inline constexpr double kPenaltyRankS = 7e-9;
+
 }  // namespace
+
+double reference_rank_s(const PlannerSpec& spec, int genes) {
+  const double g = genes, size = population_size(spec);
+  const double rank = kPenaltyRankS + slot_s(kSo, static_cast<std::size_t>(spec.sort), g, size);
+  return kTableScale * std::max(rank, kPenaltyRankS);
+}
 
 double reference_individual_s(const PlannerSpec& spec, int genes) {
   const double g = genes, size = population_size(spec);

@@ -88,10 +88,15 @@ TEST(ModelTime, AnIndividualCostsWhatItsOperatorsDo) {
   nds.sort = SortKind::NonDominated;
   EXPECT_GT(reference_individual_s(pso, 42), reference_individual_s(ga, 42));
   EXPECT_GT(reference_individual_s(ga, 189), 2 * reference_individual_s(ga, 42));  // more genes, more work
-  // The non-dominated sort's work per individual grows with the population.
+  // The non-dominated sort's fronts take O(N log N) (its work per individual
+  // grew with the population while they were Deb's O(N^2)); roulette's still grows.
   PlannerSpec big = nds;
   big.individuals = 5;  // 200
-  EXPECT_GT(reference_individual_s(big, 42), 1.5 * reference_individual_s(nds, 42));
+  EXPECT_DOUBLE_EQ(reference_individual_s(big, 42), reference_individual_s(nds, 42));
+  PlannerSpec wheel = ga, big_wheel = ga;
+  wheel.selection = big_wheel.selection = SelectionKind::Roulette;
+  big_wheel.individuals = 5;
+  EXPECT_GT(reference_individual_s(big_wheel, 42), reference_individual_s(wheel, 42));
   EXPECT_GT(reference_individual_s(nds, 42), reference_individual_s(ga, 42));
 }
 
@@ -144,11 +149,46 @@ TEST(ModelTime, IsTheEvaluationsAndTheCountedWork) {
   EXPECT_LT(w.pair_genes, w.antibody_pairs * genes);
   EXPECT_GT(w.heuristic_genes, size * genes);  // the initial population and the injections
   EXPECT_DOUBLE_EQ(w.individual_s, reference_individual_s(spec, static_cast<int>(genes)));
+  // The injection ranks the population again every generation.
+  EXPECT_DOUBLE_EQ(w.ranked, 4 * size);
+  EXPECT_DOUBLE_EQ(w.rank_s, reference_rank_s(spec, static_cast<int>(genes)));
   EXPECT_GT(p.path_work().threat_pairs, 0);  // the default scenario's threats
   EXPECT_DOUBLE_EQ(p.evaluation_model_s(), static_cast<double>(p.evaluations()) * p.problem().reference_evaluation_s() +
                                                p.problem().reference_work_s(p.path_work()));
   EXPECT_DOUBLE_EQ(p.model_time_s(), p.evaluation_model_s() + w.reference_s());
   EXPECT_EQ(w.repair.genes, 0);  // no Rpar, no repair work
+}
+
+TEST(ModelTime, CountsTheRanksBeyondEachGenerationsOwn) {
+  // Every generation ranks each population once for its own selection
+  // (reference_individual_s); injection and PFIH rank it again, and ring
+  // migration ranks every population once more (not twice: a population has
+  // not changed between giving its migrants and receiving). The non-dominated
+  // sort's rank costs more than the penalty sort's.
+  const auto cost = cost_of(default_scenario());
+  PlannerSpec spec = find_planner("ga").spec;
+  const int generations = 5;
+  const auto ranked = [&](const PlannerSpec& s) {
+    Planner p(s, cost, 3, ClockKind::Model, EndingOverride{EndKind::Generations, generations, 0});
+    p.run();
+    EXPECT_EQ(p.generation(), generations);
+    return p.model_work().ranked;
+  };
+  const double size = population_size(spec);
+  EXPECT_DOUBLE_EQ(ranked(spec), 0);
+  PlannerSpec both = spec;
+  both.injection = 2;
+  both.pfih = 3;
+  EXPECT_DOUBLE_EQ(ranked(both), 2 * generations * size);
+  PlannerSpec islands = spec;
+  islands.populations = 2;  // 5 populations
+  islands.migration = 2;    // every generation
+  EXPECT_DOUBLE_EQ(ranked(islands), generations * 5 * size);
+  PlannerSpec nd = spec;
+  nd.sort = SortKind::NonDominated;
+  const int genes = 3 * 14;
+  EXPECT_GT(reference_rank_s(nd, genes), reference_rank_s(spec, genes));
+  EXPECT_GT(reference_rank_s(spec, genes), 0);
 }
 
 TEST(ModelTime, CountsTheRepairsOwnWork) {

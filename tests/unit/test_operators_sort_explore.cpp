@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -175,6 +176,72 @@ TEST(SortOpNonDominated, KnownFrontsAndCrowding) {
   EXPECT_FALSE(s->better(pop[5].eval, pop[3].eval, st));
   EXPECT_TRUE(s->better(crafted(100, {}).eval, pop[3].eval, st));  // feasible first
   EXPECT_FALSE(s->better(pop[3].eval, crafted(100, {}).eval, st));
+}
+
+/// Deb's fast non-dominated sort, pair by pair (Deb et al. 2002): the fronts
+/// that the sweep of sort_constraint.cpp must reproduce.
+std::vector<int> reference_fronts(const std::vector<std::array<double, 2>>& obj, const std::vector<int>& ids,
+                                  int offset, std::vector<int>& front) {
+  const auto dom = [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+    return a[0] <= b[0] && a[1] <= b[1] && (a[0] < b[0] || a[1] < b[1]);
+  };
+  std::vector<int> left(ids);
+  int f = offset;
+  while (!left.empty()) {
+    std::vector<int> now, rest;
+    for (int p : left) {
+      const bool dominated = std::any_of(left.begin(), left.end(), [&](int q) { return dom(obj[q], obj[p]); });
+      (dominated ? rest : now).push_back(p);
+    }
+    for (int p : now) front[p] = f;
+    ++f;
+    left.swap(rest);
+  }
+  return front;
+}
+
+TEST(SortOpNonDominated, FrontsAreDebsOnPopulationsWithTiesAndInfinities) {
+  // Objectives from small sets (many ties and duplicates), some F NaN or
+  // infinite: every variant's front (the key's integer part) is the one
+  // Deb's pairwise sort gives.
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    Rng rng(seed);
+    const int n = 1 + static_cast<int>(rng.index(seed % 3 == 0 ? 300 : 40));
+    Population pop;
+    for (int i = 0; i < n; ++i) {
+      std::array<double, 5> g{};
+      for (double& v : g) v = rng.chance(0.6) ? 0.0 : 0.1 * static_cast<double>(1 + rng.index(3));
+      double F = static_cast<double>(rng.index(6));
+      if (rng.chance(0.03)) F = std::nan("");
+      if (rng.chance(0.03)) F = std::numeric_limits<double>::infinity();
+      pop.push_back(crafted(F, g));
+    }
+    for (int p = 0; p < 4; ++p) {
+      const Ranking r = rank_of(*make_sorter(SortKind::NonDominated, p), pop, state_at(0, 10));
+      std::vector<std::array<double, 2>> obj(n);
+      std::vector<int> feas, infeas, all;
+      for (int i = 0; i < n; ++i) {
+        const Evaluation& e = pop[i].eval;
+        const double F = std::isnan(e.fitness) ? std::numeric_limits<double>::infinity() : e.fitness;
+        obj[i] = {F, (p & 1) ? static_cast<double>(e.g.violated()) : e.g.total()};
+        (e.g.violated() == 0 ? feas : infeas).push_back(i);
+        all.push_back(i);
+      }
+      std::vector<int> front(n, -1);
+      if (p & 2) {
+        reference_fronts(obj, feas, 0, front);
+        int fronts = 0;
+        for (int i : feas) fronts = std::max(fronts, front[i] + 1);
+        reference_fronts(obj, infeas, fronts, front);
+      } else {
+        reference_fronts(obj, all, 0, front);
+      }
+      for (int i = 0; i < n; ++i) ASSERT_EQ(std::floor(r.key[i]), front[i]) << "seed " << seed << " param " << p;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 240);
 }
 
 TEST(SortOpNonDominated, FeasibleFirstAndViolationCount) {

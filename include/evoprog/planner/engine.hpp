@@ -68,11 +68,19 @@ inline constexpr double kModelSecondsPerRepairMove = 33e-9;
 /// table measured slot by slot, src/planner/model_rates.cpp) and of the rest
 /// of a generation (fitted scale). docs/speed.md "The operators' work, slot by slot".
 double reference_individual_s(const PlannerSpec& spec, int genes);
+/// Reference time of one individual in a rank by the planner's sort beyond
+/// the generation's own (which reference_individual_s counts): those before
+/// injection and PFIH, migration's and Case2 adjust's. The sort's part of the
+/// same table and the penalty sort's own rank, measured by BM_Rank
+/// (docs/speed.md "The sorts' ranks").
+double reference_rank_s(const PlannerSpec& spec, int genes);
 
 /// The work of a run that model time counts beyond its evaluations.
 struct ModelWork {
   double individual_s = 0;     ///< the planner's reference_individual_s
   double individuals = 0;      ///< population size, per population and generation
+  double rank_s = 0;           ///< the planner's reference_rank_s
+  double ranked = 0;           ///< individuals ranked beyond each generation's own rank
   double heuristic_genes = 0;  ///< genes of heuristic individuals (initial population, restarts, injection)
   double antibody_pairs = 0;   ///< antibody: pairwise distances taken
   double pair_genes = 0;       ///< antibody: genes those distances read (genes_near stops early)
@@ -80,8 +88,8 @@ struct ModelWork {
   RepairWork repair;           ///< Rpar: genes scanned and copied, points moved
   /// Reference seconds of this work.
   double reference_s() const {
-    return individuals * individual_s + heuristic_genes * kModelSecondsPerHeuristicGene + antibody_s() +
-           clone_pairs * kModelSecondsPerClonePair + repair_s();
+    return individuals * individual_s + ranked * rank_s + heuristic_genes * kModelSecondsPerHeuristicGene +
+           antibody_s() + clone_pairs * kModelSecondsPerClonePair + repair_s();
   }
   double antibody_s() const {
     return antibody_pairs * kModelSecondsPerAntibodyPair + pair_genes * kModelSecondsPerPairGene;
