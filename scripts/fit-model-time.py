@@ -10,7 +10,7 @@ on the relative error, to
   evaluations        the fixed part of an evaluation (kEvaluationOverheadS)
   threat_pairs       waypoint-threat pairs the cost model tested (PaperCost::reference_work_s)
   radar_terms        radar terms it computed
-  individuals x individual_s   the operator table (a scale on kTableScale)
+  individuals x individual_s + ranked x rank_s   the operator table (a scale on kTableScale)
   heuristic_genes, antibody_pairs, pair_genes, clone_pairs   (kModelSecondsPer* in engine.hpp)
   repair             Rpar's own work at its measured rates (a scale on them)
 
@@ -55,6 +55,8 @@ def main(path):
               evals * (col("reference_evaluation_s") - EVALUATION_OVERHEAD_S))
     counts = {c: col(c) for c in COUNTS if c not in ("table", "repair")}
     counts["table"] = col("individuals") * col("individual_s")
+    if "ranked" in rows[0]:  # the ranks beyond a generation's own cost the table's scale too (since 2026-12-22)
+        counts["table"] = counts["table"] + col("ranked") * col("rank_s")
     counts["repair"] = (col("repair_genes") * REPAIR_GENE_S + col("repair_moves") * REPAIR_MOVE_S
                         if "repair_genes" in rows[0] else np.zeros(len(rows)))
     X = np.column_stack([counts[c] for c in COUNTS])
