@@ -16,7 +16,7 @@ namespace {
 
 using namespace evoprog;
 
-/// Arguments: So (0..3), So_param (0..7), #I index (3 = 40, 5 = 200, 6 = 400 individuals).
+/// Arguments: So (0..3), So_param (0..7), #I index (2 = 20, 3 = 40, 5 = 200, 6 = 400 individuals).
 void BM_Rank(benchmark::State& state) {
   static const auto cost = std::make_shared<const PaperCost>(
       std::make_shared<const Mission>(std::make_shared<const Scenario>(default_scenario())));
@@ -40,6 +40,6 @@ void BM_Rank(benchmark::State& state) {
   state.counters["per_individual"] = benchmark::Counter(
       static_cast<double>(pop.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Rank)->ArgsProduct({{0, 1, 2, 3}, {0, 3}, {3, 5, 6}})->ArgNames({"So", "param", "I"});
+BENCHMARK(BM_Rank)->ArgsProduct({{0, 1, 2, 3}, {0, 3}, {2, 3, 5, 6}})->ArgNames({"So", "param", "I"});
 
 }  // namespace

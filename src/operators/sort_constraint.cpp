@@ -207,8 +207,12 @@ class AlphaLevelSort final : public Sorter {
     update_scales(pop);
     const double a = alpha_level(param_, st);
     const int n = static_cast<int>(pop.size());
-    std::vector<double> mu(n), f(n);
-    std::vector<int> cls(n);
+    std::vector<double>& mu = mu_;
+    std::vector<double>& f = f_;
+    std::vector<int>& cls = cls_;
+    mu.resize(n);
+    f.resize(n);
+    cls.resize(n);
     for (int i = 0; i < n; ++i) {
       mu[i] = satisfaction(pop[i].eval);
       f[i] = fit(pop[i].eval);
@@ -245,7 +249,7 @@ class AlphaLevelSort final : public Sorter {
 
  private:
   void update_scales(std::span<const Individual> pop) const {
-    std::vector<double> v;
+    std::vector<double>& v = violations_;
     for (std::size_t i = 0; i < scale_.size(); ++i) {
       v.clear();
       for (const Individual& ind : pop) {
@@ -269,6 +273,9 @@ class AlphaLevelSort final : public Sorter {
   /// b_i, from the last rank(): better() is called on the population just ranked
   /// (a sorter belongs to one planner run, which runs on one thread).
   mutable std::array<double, 5> scale_{1, 1, 1, 1, 1};
+  // Scratch reused by every rank().
+  mutable std::vector<double> mu_, f_, violations_;
+  mutable std::vector<int> cls_;
 };
 
 // ---------------------------------------------------------------------------
@@ -282,7 +289,8 @@ class UnfulfilledSort final : public Sorter {
 
   void rank(std::span<const Individual> pop, const RunState&, Ranking& r) const override {
     const int n = static_cast<int>(pop.size());
-    std::vector<int> cls(n);
+    std::vector<int>& cls = cls_;
+    cls.resize(n);
     for (int i = 0; i < n; ++i) cls[i] = unfulfilled(pop[i].eval);
     sort_order(
         n,
@@ -319,6 +327,7 @@ class UnfulfilledSort final : public Sorter {
   bool by_violation_;
   double tolerance_;
   bool cap_;
+  mutable std::vector<int> cls_;  // scratch reused by every rank()
 };
 
 double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }

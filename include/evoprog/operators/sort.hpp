@@ -19,7 +19,9 @@ struct Ranking {
   std::vector<double> key;
 };
 
-/// Orders individuals under one constraint-handling rule.
+/// Orders individuals under one constraint-handling rule. A sorter keeps
+/// scratch (and the α-level sort its scales) between ranks, so it belongs to
+/// one planner run on one thread.
 class Sorter {
  public:
   virtual ~Sorter() = default;
