@@ -13,7 +13,7 @@ Each run's wall time, corrected for the machine's drift (its probe_ratio
 against the median probe), is fitted by least squares of the relative error
 to, with E evaluations of N = n + 2 points and m waypoints,
 
-  E (c0 + c1 n + [Bezier, RTS: s N m | B-spline, tangent circle: s m]
+  E (c0 + c1 n + [Bezier, RTS: s N m | B-spline: s m | tangent circle: t + s m]
      + m (a + b sites + c zones)) + d threat_pairs + e radar_terms
   + o operator_s
 
@@ -47,6 +47,7 @@ NAMES = [
     ("rts_Nm", "RTS, per point and waypoint"),
     ("bspline_m", "B-spline, per waypoint"),
     ("tangent_m", "tangent circle, per waypoint"),
+    ("tangent_call", "tangent circle, per call"),
     ("cost_m", "cost model, per waypoint"),
     ("cost_site_m", "per waypoint and site"),
     ("cost_zone_m", "per waypoint and zone"),
@@ -59,7 +60,7 @@ def evaluation_features(n, m, sites, zones, smoother, evaluations, threat_pairs,
     """The counts the rates multiply, for `evaluations` evaluations of one layout."""
     N = n + 2
     per = [1.0, n, N * m * (smoother == "bezier"), N * m * (smoother == "rts"), m * (smoother == "bspline"),
-           m * (smoother == "tangent-circle"), m, sites * m, zones * m]
+           m * (smoother == "tangent-circle"), 1.0 * (smoother == "tangent-circle"), m, sites * m, zones * m]
     return [evaluations * v for v in per] + [threat_pairs, radar_terms]
 
 

@@ -44,7 +44,8 @@ std::shared_ptr<const Smoother> shared_smoother(SmootherKind kind, int num_point
 /// waypoints (model time, docs/programmer.md "Time"): Bezier and RTS
 /// apply a dense m × N matrix (0.23 ns per entry), the cubic B-spline four
 /// basis terms per waypoint (3.2 ns), the tangent-circle curve its arcs
-/// (18.6 ns per waypoint), the polyline nothing. Fitted with the other rates
+/// (358 ns per call and 17.8 ns per waypoint; 18.6 ns per waypoint until
+/// 2026-12-22, afternoon), the polyline nothing. Fitted with the other rates
 /// of an evaluation to the wall time of planner runs
 /// (scripts/fit-evaluation-rates.py, docs/speed.md "The evaluation's rates
 /// fitted to planner runs"; 0.22, 2.5 and 20 ns before, from BM_Smooth).
