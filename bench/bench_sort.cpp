@@ -4,8 +4,6 @@
 // (docs/speed.md "The sorts' ranks").
 #include <benchmark/benchmark.h>
 
-#include <array>
-
 #include "evoprog/evaluation/paper_cost.hpp"
 #include "evoprog/operators/sort.hpp"
 #include "evoprog/planner/engine.hpp"

@@ -27,25 +27,21 @@
 int main(int argc, char** argv) {
   using namespace evoprog;
   keep_freed_memory();  // as the CLI does
-  // Either a count of random genomes and their draw, or a list of genomes.
+  // Either a list of genomes, or a count of random genomes and their draw.
   std::vector<std::uint64_t> listed;
-  int next = 1;
-  if (argc > 1 && std::string(argv[1]).starts_with("0x")) {
+  const bool listing = argc > 1 && std::string(argv[1]).starts_with("0x");
+  if (listing) {
     const std::string list = argv[1];
     for (std::size_t at = 0; at < list.size();) {
       const std::size_t end = std::min(list.find(',', at), list.size());
       listed.push_back(parse_genome(list.substr(at, end - at)));
       at = end + 1;
     }
-    next = 2;
   }
-  const int genomes = !listed.empty() ? static_cast<int>(listed.size())
-                      : argc > 1      ? std::max(1, std::atoi(argv[1]))
-                                      : 160;
-  const std::uint64_t draw =
-      listed.empty() && argc > 2 ? static_cast<std::uint64_t>(std::max(1, std::atoi(argv[2]))) : 1;
-  if (listed.empty()) next = 3;
-  const bool all = argc > next && std::string(argv[next]) == "ALL";
+  const int genomes = listing ? static_cast<int>(listed.size()) : argc > 1 ? std::max(1, std::atoi(argv[1])) : 160;
+  const std::uint64_t draw = !listing && argc > 2 ? static_cast<std::uint64_t>(std::max(1, std::atoi(argv[2]))) : 1;
+  const int all_at = listing ? 2 : 3;
+  const bool all = argc > all_at && std::string(argv[all_at]) == "ALL";
   std::vector<std::shared_ptr<const CostModel>> maps;
   const auto add = [&maps](Scenario s) {
     maps.push_back(make_cost_model(std::make_shared<const Mission>(std::make_shared<const Scenario>(std::move(s)))));
@@ -59,7 +55,7 @@ int main(int argc, char** argv) {
       "individual_s,antibody_pairs,pair_genes,clone_pairs,repair_genes,repair_moves,generations,threat_pairs,"
       "radar_terms,m,sites,zones,probe_ratio,n,smoother,operator_s,call_s,ranked,rank_s,sort\n");
   for (int g = 0; g < genomes; ++g) {
-    const std::uint64_t genome = listed.empty() ? wall_model_genome(draw, g) : listed[static_cast<std::size_t>(g)];
+    const std::uint64_t genome = listing ? listed[static_cast<std::size_t>(g)] : wall_model_genome(draw, g);
     const PlannerSpec spec = decode(genome);
     const double probe = wall_model_probe();  // the machine's speed now (drift)
     for (const auto& cost : maps) {

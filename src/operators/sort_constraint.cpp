@@ -96,13 +96,13 @@ class NonDominatedSort final : public Sorter {
     ids_.clear();
     for (int i = 0; i < n; ++i)
       if (!feasible_first_ || feasible(pop[i].eval)) ids_.push_back(i);
-    const auto feasible_end = ids_.end() - ids_.begin();
+    const std::size_t feasible_end = ids_.size();
     if (feasible_first_)
       for (int i = 0; i < n; ++i)
         if (!feasible(pop[i].eval)) ids_.push_back(i);
     const std::span<int> ids(ids_);
-    const int fronts = nondominated_fronts(obj, ids.first(static_cast<std::size_t>(feasible_end)), 0, front);
-    nondominated_fronts(obj, ids.subspan(static_cast<std::size_t>(feasible_end)), fronts, front);
+    const int fronts = nondominated_fronts(obj, ids.first(feasible_end), 0, front);
+    nondominated_fronts(obj, ids.subspan(feasible_end), fronts, front);
     crowding(obj, front);
     const std::vector<double>& crowd = crowd_;
     sort_order(

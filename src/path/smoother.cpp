@@ -533,9 +533,10 @@ double reference_smooth_s(SmootherKind kind, int num_points, int m) {
     case SmootherKind::BSpline:
       return 3.2e-9 * w;
     case SmootherKind::TangentCircle:
-      // A part per call (the corners' trigonometry, fitted; docs/speed.md
-      // "The sorts' ranks": the curve's planners with few control points ran
-      // over their model time, those with many under it) and one per waypoint.
+      // A part per call and one per waypoint, fitted (docs/speed.md "The
+      // tangent-circle curve's part per call": with 18.6 ns per waypoint alone
+      // its planners with few control points ran over their model time,
+      // those with many under it).
       return 358e-9 + 17.8e-9 * w;
     case SmootherKind::Polyline:
       return 0;

@@ -282,15 +282,18 @@ void Planner::evolve(Population& pop, int index) {
   if (spec_.forbid_clones) detail::forbid_clones(pop, *problem_, rng_, eval);
   if (sl.injection > 0 && !cut(false)) {
     count_heuristic(std::min(sl.injection, size - 1));
-    sorter_->rank(pop, st, sl.post);
-    work_.ranked += size;
+    rank_again(pop, st, sl.post);
     detail::inject(pop, sl.post, sl.injection, *problem_, rng_, eval);
   }
   if (sl.pfih && !cut(false)) {
-    sorter_->rank(pop, st, sl.post);
-    work_.ranked += size;
+    rank_again(pop, st, sl.post);
     sl.pfih->apply(pop, sl.post, *problem_, eval, better);
   }
+}
+
+void Planner::rank_again(std::span<const Individual> pop, const RunState& st, Ranking& r) {
+  sorter_->rank(pop, st, r);
+  work_.ranked += static_cast<double>(pop.size());
 }
 
 void Planner::between_populations() {
@@ -305,24 +308,21 @@ void Planner::between_populations() {
     }
   if (sl.active.size() < 2) return;
   const int t = state_.generation;  // generations completed, after the increment
+  const auto migrate = [&](int count) {
+    work_.ranked += static_cast<double>(detail::ring_migration(sl.active, count, *sorter_, state_, sl.migration));
+  };
   switch (spec_.division) {
     case Division::Default:
     case Division::Maps:
       // Mgrt every generation along the ring of populations.
-      if (sl.migrants > 0)
-        work_.ranked +=
-            static_cast<double>(detail::ring_migration(sl.active, sl.migrants, *sorter_, state_, sl.migration));
+      if (sl.migrants > 0) migrate(sl.migrants);
       break;
     case Division::Island:
       // Island model: migration only every kIslandPeriod generations, at least one individual.
-      if (t % detail::kIslandPeriod == 0)
-        work_.ranked += static_cast<double>(
-            detail::ring_migration(sl.active, std::max(1, sl.migrants), *sorter_, state_, sl.migration));
+      if (t % detail::kIslandPeriod == 0) migrate(std::max(1, sl.migrants));
       break;
     case Division::Cegda: {
-      if (sl.migrants > 0)
-        work_.ranked +=
-            static_cast<double>(detail::ring_migration(sl.active, sl.migrants, *sorter_, state_, sl.migration));
+      if (sl.migrants > 0) migrate(sl.migrants);
       if (t % detail::kCegdaPeriod == 0) {
         const detail::Evaluator eval{*problem_, ws_, state_.evaluations, &deadline_};
         const int lost = detail::cegda_compete(sl.active, *problem_, rng_, eval);
@@ -389,8 +389,7 @@ void Planner::ending_cases() {
           pop_status_[p].stop_generation = state_.generation;
           break;
         case SimilarAction::Adjust:
-          sorter_->rank(pops_[p], state_, sl.post);
-          work_.ranked += static_cast<double>(pops_[p].size());
+          rank_again(pops_[p], state_, sl.post);
           detail::adjust_population(pops_[p], sl.post, *problem_, rng_, eval);
           count_heuristic(static_cast<double>(pops_[p].size() / 2));
           ++pop_status_[p].similar_actions;

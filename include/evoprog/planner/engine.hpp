@@ -206,6 +206,9 @@ class Planner {
   /// Counts `individuals` heuristic individuals drawn (model time, ModelWork).
   void count_heuristic(double individuals) { work_.heuristic_genes += individuals * problem_->layout().genes(); }
   void evolve(Population& pop, int index);
+  /// A rank beyond the generation's own (before injection and PFIH, Case2
+  /// adjust), counted in ModelWork::ranked.
+  void rank_again(std::span<const Individual> pop, const RunState& st, Ranking& r);
   void between_populations();
   void ending_cases();
   void update_best(std::span<const Individual> pop);
