@@ -47,56 +47,77 @@ void pin_endpoints(const Path3& points, Path3& out) {
   out.z[m - 1] = points.z[n - 1];
 }
 
+// Waypoints go in blocks of kBlock (the two maps below): each block's sums
+// stay in registers while the points are added, where a pass per point over
+// all waypoints would store and reload them.
+constexpr int kBlock = 8;
+// kBlock doubles as one value (GCC's vector extension, lowered to the widest
+// registers of each code path: one AVX-512, two AVX2 or four SSE2 registers).
+using Lanes = double __attribute__((vector_size(kBlock * sizeof(double))));
+
+// Stores the first `lanes` of a block's sums at out[0..lanes).
+inline void store_block(const Lanes& s, int lanes, double* __restrict out) {
+  if (lanes == kBlock) {
+    __builtin_memcpy(out, &s, sizeof s);
+  } else {
+    for (int l = 0; l < lanes; ++l) out[l] = s[l];
+  }
+}
+
 // out = W * points with W stored column by column (wt[i * m + j], the weight of
-// point i in waypoint j): for each input point one contiguous axpy over all
-// waypoints. It vectorises without reassociating any sum: every waypoint is
-// w_0 p_0 + w_1 p_1 + ... in that order, the same bits on every code path.
-// (Register-blocking over waypoints measured slower with SSE2.)
+// point i in waypoint j, with kBlock readable doubles after the last): every
+// waypoint is w_0 p_0 + w_1 p_1 + ... in that order, the same bits on every
+// code path, summed by blocks of kBlock waypoints.
 EVOPROG_VECTOR_CLONES void linear_map(const double* __restrict wt, int n, int m, const double* __restrict px,
                                       const double* __restrict py, const double* __restrict pz, double* __restrict ox,
                                       double* __restrict oy, double* __restrict oz) {
-  for (int j = 0; j < m; ++j) {
-    ox[j] = wt[j] * px[0];
-    oy[j] = wt[j] * py[0];
-    oz[j] = wt[j] * pz[0];
-  }
-  for (int i = 1; i < n; ++i) {
-    const double* __restrict w = wt + static_cast<std::ptrdiff_t>(i) * m;
-    const double x = px[i], y = py[i], z = pz[i];
-    for (int j = 0; j < m; ++j) {
-      ox[j] += w[j] * x;
-      oy[j] += w[j] * y;
-      oz[j] += w[j] * z;
+  for (int j0 = 0; j0 < m; j0 += kBlock) {
+    Lanes w;
+    __builtin_memcpy(&w, wt + j0, sizeof w);
+    Lanes sx = w * px[0], sy = w * py[0], sz = w * pz[0];
+    for (int i = 1; i < n; ++i) {
+      __builtin_memcpy(&w, wt + static_cast<std::ptrdiff_t>(i) * m + j0, sizeof w);
+      sx = sx + w * px[i];
+      sy = sy + w * py[i];
+      sz = sz + w * pz[i];
     }
+    const int lanes = std::min(kBlock, m - j0);
+    store_block(sx, lanes, ox + j0), store_block(sy, lanes, oy + j0), store_block(sz, lanes, oz + j0);
   }
 }
 
 // The cubic B-spline's waypoints: waypoint j is w0 p_f + w1 p_{f+1} + w2
-// p_{f+2} + w3 p_{f+3}, f = first[j], summed in that order. The waypoints of
-// one f are a run [run[f], run[f + 1]) (f grows with j), so control point i
-// starts the sums of its own run and adds to those of the three runs before:
-// a column pass per control point over contiguous waypoints with its weights
-// `col` (from col + off[i], over [run[i - 3], run[i + 1])), in which every
-// sum keeps its order and no load is indexed (the loop over j with loads at
-// first[j] would need gathers).
-EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict run, const int* __restrict off,
-                                        const double* __restrict col, int n, const double* __restrict px,
-                                        const double* __restrict py, const double* __restrict pz, double* __restrict ox,
-                                        double* __restrict oy, double* __restrict oz) {
-  for (int i = 0; i < n; ++i) {
-    const int a = run[std::max(0, i - 3)], b = run[std::min(i, n - 3)], e = run[std::min(i + 1, n - 3)];
-    const double* __restrict w = col + off[i];
-    const double x = px[i], y = py[i], z = pz[i];
-    for (int j = a; j < b; ++j) {
-      ox[j] += w[j - a] * x;
-      oy[j] += w[j - a] * y;
-      oz[j] += w[j - a] * z;
+// p_{f+2} + w3 p_{f+3}, f = first[j], summed in that order. The waypoints go
+// in blocks of kBlock: block b's lanes l are waypoints j = kBlock·b + l, and
+// the control points that enter any of them are lo[b]..hi[b]. For each of
+// those, in order, `wu` holds kBlock weights and then kBlock flags: lane l adds
+// w_l p_i where flag l is set (i - first[j] in 0..3) and keeps its sum where
+// not. Each lane's sum starts at -0, and -0 + y = y for every y (±0, NaN and
+// infinities included), so every waypoint is the sum above to the bit, on
+// every code path. The sums stay in registers for a whole block, with
+// contiguous loads and no indexed ones; the loop over control points with
+// each one's run of waypoints (2026-12-22) stored and reloaded sums at
+// offsets that vary from one point to the next.
+
+EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict lo, const int* __restrict hi, const double* __restrict wu,
+                                        int m, const double* __restrict px, const double* __restrict py,
+                                        const double* __restrict pz, double* __restrict ox, double* __restrict oy,
+                                        double* __restrict oz) {
+  const int blocks = (m + kBlock - 1) / kBlock;
+  for (int b = 0; b < blocks; ++b) {
+    Lanes sx = Lanes{} - 0.0, sy = sx, sz = sx;  // every lane -0
+    for (int i = lo[b]; i <= hi[b]; ++i, wu += 2 * kBlock) {
+      Lanes w, flag;
+      __builtin_memcpy(&w, wu, sizeof w);
+      __builtin_memcpy(&flag, wu + kBlock, sizeof flag);
+      const auto add = flag != Lanes{};
+      // Both sums computed, one kept per lane (a select: no branch).
+      sx = add ? sx + w * px[i] : sx;
+      sy = add ? sy + w * py[i] : sy;
+      sz = add ? sz + w * pz[i] : sz;
     }
-    for (int j = b; j < e; ++j) {
-      ox[j] = w[j - a] * x;
-      oy[j] = w[j - a] * y;
-      oz[j] = w[j - a] * z;
-    }
+    const int j0 = b * kBlock, lanes = std::min(kBlock, m - j0);
+    store_block(sx, lanes, ox + j0), store_block(sy, lanes, oy + j0), store_block(sz, lanes, oz + j0);
   }
 }
 
@@ -112,10 +133,12 @@ class LinearSmoother : public Smoother {
   }
 
  protected:
-  LinearSmoother(int n, int m) : Smoother(n, m), wt_(static_cast<std::size_t>(n) * static_cast<std::size_t>(m)) {}
+  LinearSmoother(int n, int m)
+      : Smoother(n, m), wt_(static_cast<std::size_t>(n) * static_cast<std::size_t>(m) + kBlock, 0.0) {}
   // Weight of input point i in waypoint j, stored at wt_[i * m + j]: the
-  // transpose of the m x N matrix, row-major, so that smooth() runs over
-  // contiguous memory.
+  // transpose of the m x N matrix, row-major, so that a block of waypoints
+  // is contiguous; kBlock zeros after the last row (linear_map reads whole
+  // blocks).
   double& weight(int j, int i) { return wt_[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_) + j]; }
 
  private:
@@ -188,17 +211,24 @@ class BSplineSmoother final : public Smoother {
       w_[j] = basis;
     }
     if (width_ == 4) {
-      // The runs of waypoints that share their first control point, and each
-      // control point's weights over the waypoints it enters (bspline4_map).
-      const int runs = n - 3;
-      run_.assign(static_cast<std::size_t>(runs + 1), m);
-      for (int j = m - 1; j >= 0; --j) run_[first_[j]] = j;
-      for (int f = runs - 1; f >= 0; --f) run_[f] = std::min(run_[f], run_[f + 1]);
-      off_.resize(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) {
-        off_[i] = static_cast<int>(col_.size());
-        for (int j = run_[std::max(0, i - 3)]; j < run_[std::min(i + 1, runs)]; ++j)
-          col_.push_back(w_[j][i - first_[j]]);
+      // Each block's control points and their weights and flags (bspline4_map).
+      const int blocks = (m + kBlock - 1) / kBlock;
+      lo_.resize(static_cast<std::size_t>(blocks));
+      hi_.resize(static_cast<std::size_t>(blocks));
+      for (int b = 0; b < blocks; ++b) {
+        const int j0 = b * kBlock, j1 = std::min(m, j0 + kBlock);
+        lo_[b] = first_[j0];
+        hi_[b] = first_[j1 - 1] + 3;  // first[j] grows with j
+        for (int i = lo_[b]; i <= hi_[b]; ++i) {
+          const std::size_t at = wu_.size();
+          wu_.resize(at + 2 * kBlock, 0.0);
+          for (int j = j0; j < j1; ++j) {
+            const int k = i - first_[j];
+            if (k < 0 || k > 3) continue;
+            wu_[at + (j - j0)] = w_[j][k];
+            wu_[at + kBlock + (j - j0)] = 1.0;
+          }
+        }
       }
     }
   }
@@ -212,7 +242,7 @@ class BSplineSmoother final : public Smoother {
     const double* __restrict py = points.y.data();
     const double* __restrict pz = points.z.data();
     if (width_ == 4) {
-      bspline4_map(run_.data(), off_.data(), col_.data(), n_, px, py, pz, out.x.data(), out.y.data(), out.z.data());
+      bspline4_map(lo_.data(), hi_.data(), wu_.data(), m_, px, py, pz, out.x.data(), out.y.data(), out.z.data());
     } else {
       for (std::size_t j = 0; j < m; ++j) {
         const std::size_t f = static_cast<std::size_t>(first_[j]);
@@ -235,11 +265,10 @@ class BSplineSmoother final : public Smoother {
   int width_;                             // non-zero basis functions per waypoint
   std::vector<int> first_;                // index of the first of them, per waypoint
   std::vector<std::array<double, 4>> w_;  // their values (unused tail zero)
-  // Width 4 (bspline4_map): run_[f], the first waypoint whose first control
-  // point is f or later (f = 0..n-3, run_[n-3] = m); col_ from off_[i], the
-  // weights of control point i over waypoints run_[i-3] .. run_[i+1].
-  std::vector<int> run_, off_;
-  std::vector<double> col_;
+  // Width 4 (bspline4_map): block b's control points lo_[b]..hi_[b], and for
+  // each of them kBlock weights and kBlock flags.
+  std::vector<int> lo_, hi_;
+  std::vector<double> wu_;
 };
 
 // Dimensionless smoothing ratio of the RTS smoother, lambda = r / (q h^3):
@@ -531,7 +560,11 @@ double reference_smooth_s(SmootherKind kind, int num_points, int m) {
     case SmootherKind::Rts:
       return 0.23e-9 * n * w;
     case SmootherKind::BSpline:
-      return 3.2e-9 * w;
+      // 3.2 ns fitted to planner runs (docs/speed.md "The evaluation's rates
+      // fitted to planner runs"), less the 0.9 ns that the blocks of
+      // waypoints took off in planner runs of the same evaluations
+      // (docs/speed.md "The smoothers by blocks of waypoints").
+      return 2.3e-9 * w;
     case SmootherKind::TangentCircle:
       // A part per call and one per waypoint, fitted (docs/speed.md "The
       // tangent-circle curve's part per call": with 18.6 ns per waypoint alone

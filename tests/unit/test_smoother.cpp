@@ -325,6 +325,44 @@ TEST(SmootherBSpline, LocalSupport) {
   }
 }
 
+// Bezier, B-spline and RTS are linear maps: a unit point gives its column of
+// weights, the weights of every waypoint sum to 1, and every waypoint of any input is the sum of weight times point
+// in the order of the points, to the bit (terms of weight 0 add ±0, which
+// leaves a non-zero sum as it is). Sizes on either side of the smoothers'
+// blocks of waypoints and of the B-spline's runs.
+TEST(SmootherLinear, EveryWaypointIsTheOrderedSumOfItsWeights) {
+  for (SmootherKind kind : {SmootherKind::Bezier, SmootherKind::BSpline, SmootherKind::Rts})
+    for (int n : {3, 4, 5, 7, 16, 41})
+      for (int m : {2, 7, 8, 9, 17, 70, 257}) {
+        const auto s = make_smoother(kind, n, m);
+        std::vector<Path3> column(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) {
+          Path3 unit(static_cast<std::size_t>(n));
+          unit.x[i] = unit.y[i] = unit.z[i] = 1.0;
+          column[i] = Path3(static_cast<std::size_t>(m));
+          s->smooth(unit, column[i]);
+        }
+        const Path3 points = wiggly_points(n);
+        Path3 out(static_cast<std::size_t>(m));
+        s->smooth(points, out);
+        for (int j = 0; j < m; ++j) {
+          // The weights of a waypoint sum to 1 (each map reproduces a constant path).
+          double sum = 0;
+          for (int i = 0; i < n; ++i) sum += column[i].x[j];
+          ASSERT_NEAR(sum, 1.0, 1e-12) << to_string(kind) << " n=" << n << " m=" << m << " j=" << j;
+          double x = 0, y = 0, z = 0;
+          for (int i = 0; i < n; ++i) {
+            x += column[i].x[j] * points.x[i];
+            y += column[i].y[j] * points.y[i];
+            z += column[i].z[j] * points.z[i];
+          }
+          ASSERT_EQ(out.x[j], x) << to_string(kind) << " n=" << n << " m=" << m << " j=" << j;
+          ASSERT_EQ(out.y[j], y) << to_string(kind) << " n=" << n << " m=" << m << " j=" << j;
+          ASSERT_EQ(out.z[j], z) << to_string(kind) << " n=" << n << " m=" << m << " j=" << j;
+        }
+      }
+}
+
 // Batch least-squares solution of the RTS smoother's model, with an exactly
 // diffuse initial velocity: minimises sum_k w_k' Q^-1 w_k + sum_i (p_{k_i} - z_i)^2 / r
 // subject to p_0 = z_0, p_{m-1} = z_{N-1}, for one coordinate. `lambda` is the

@@ -43,7 +43,8 @@ std::shared_ptr<const Smoother> shared_smoother(SmootherKind kind, int num_point
 /// Reference time of one smooth() of N = `num_points` points into m
 /// waypoints (model time, docs/programmer.md "Time"): Bezier and RTS
 /// apply a dense m × N matrix (0.23 ns per entry), the cubic B-spline four
-/// basis terms per waypoint (3.2 ns), the tangent-circle curve its arcs
+/// basis terms per waypoint (2.3 ns; 3.2 ns until 2026-12-24, before it
+/// summed by blocks of waypoints), the tangent-circle curve its arcs
 /// (358 ns per call and 17.8 ns per waypoint; 18.6 ns per waypoint until
 /// 2026-12-22, afternoon), the polyline nothing. Fitted with the other rates
 /// of an evaluation to the wall time of planner runs
