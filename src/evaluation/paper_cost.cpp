@@ -247,6 +247,23 @@ EVOPROG_VECTOR_CLONES void chunk_boxes(const double* __restrict X, const double*
   }
 }
 
+/// How many of the n points (x, y) lie outside the mission range: [0, L] x
+/// [ylo, yhi] in the rotated frame fr (Frame::to_rotated's arithmetic) or
+/// outside the mission space `space`. Branch-free, so that it vectorises.
+EVOPROG_VECTOR_CLONES int outside_range(const double* __restrict x, const double* __restrict y, int n, const Frame& fr,
+                                        double L, double ylo, double yhi, const Rect& space) {
+  const double ox = fr.origin.x, oy = fr.origin.y, c = fr.cos_t, s = fr.sin_t;
+  int outside = 0;
+  for (int i = 0; i < n; ++i) {
+    const double dx = x[i] - ox, dy = y[i] - oy;
+    const double rx = dx * c + dy * s, ry = -dx * s + dy * c;
+    const bool in = (rx >= 0) & (rx <= L) & (ry >= ylo) & (ry <= yhi) & (space.x0 <= x[i]) & (x[i] <= space.x1) &
+                    (space.y0 <= y[i]) & (y[i] <= space.y1);
+    outside += in ? 0 : 1;
+  }
+  return outside;
+}
+
 /// Scratch arrays of one evaluation, on the stack up to 1024 waypoints.
 struct Scratch {
   static constexpr int kStack = 1024;
@@ -507,16 +524,9 @@ void PaperCost::evaluate(const Path3& control, const Path3& w, Evaluation& out) 
 
   // h2 (eq. `mission_range`): control points (start and goal excluded) outside
   // the mission range [0, |ST|] x [y_min, y_max] of the rotated frame or the mission space.
-  int out_of_range = 0;
-  const Frame& fr = mission_->frame();
-  const double L = mission_->length(), ylo = mission_->y_min(), yhi = mission_->y_max();
-  const int n = static_cast<int>(control.size());
-  for (int i = 1; i < n - 1; ++i) {
-    const Vec2 r = fr.to_rotated(control.x[i], control.y[i]);
-    const bool in =
-        r.x >= 0 && r.x <= L && r.y >= ylo && r.y <= yhi && range_bounds_.contains(control.x[i], control.y[i]);
-    out_of_range += in ? 0 : 1;
-  }
+  const int out_of_range =
+      outside_range(control.x.data() + 1, control.y.data() + 1, static_cast<int>(control.size()) - 2, mission_->frame(),
+                    mission_->length(), mission_->y_min(), mission_->y_max(), range_bounds_);
 
   out.g.climb = climb;
   out.g.glide = glide;

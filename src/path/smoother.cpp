@@ -50,10 +50,7 @@ void pin_endpoints(const Path3& points, Path3& out) {
 // Waypoints go in blocks of kBlock (the two maps below): each block's sums
 // stay in registers while the points are added, where a pass per point over
 // all waypoints would store and reload them.
-constexpr int kBlock = 8;
-// kBlock doubles as one value (GCC's vector extension, lowered to the widest
-// registers of each code path: one AVX-512, two AVX2 or four SSE2 registers).
-using Lanes = double __attribute__((vector_size(kBlock * sizeof(double))));
+constexpr int kBlock = kLanes;
 
 // Stores the first `lanes` of a block's sums at out[0..lanes).
 inline void store_block(const Lanes& s, int lanes, double* __restrict out) {
@@ -73,10 +70,10 @@ EVOPROG_VECTOR_CLONES void linear_map(const double* __restrict wt, int n, int m,
                                       double* __restrict oy, double* __restrict oz) {
   for (int j0 = 0; j0 < m; j0 += kBlock) {
     Lanes w;
-    __builtin_memcpy(&w, wt + j0, sizeof w);
+    load_lanes(w, wt + j0);
     Lanes sx = w * px[0], sy = w * py[0], sz = w * pz[0];
     for (int i = 1; i < n; ++i) {
-      __builtin_memcpy(&w, wt + static_cast<std::ptrdiff_t>(i) * m + j0, sizeof w);
+      load_lanes(w, wt + static_cast<std::ptrdiff_t>(i) * m + j0);
       sx = sx + w * px[i];
       sy = sy + w * py[i];
       sz = sz + w * pz[i];
@@ -108,8 +105,8 @@ EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict lo, const int* __r
     Lanes sx = Lanes{} - 0.0, sy = sx, sz = sx;  // every lane -0
     for (int i = lo[b]; i <= hi[b]; ++i, wu += 2 * kBlock) {
       Lanes w, flag;
-      __builtin_memcpy(&w, wu, sizeof w);
-      __builtin_memcpy(&flag, wu + kBlock, sizeof flag);
+      load_lanes(w, wu);
+      load_lanes(flag, wu + kBlock);
       const auto add = flag != Lanes{};
       // Both sums computed, one kept per lane (a select: no branch).
       sx = add ? sx + w * px[i] : sx;
