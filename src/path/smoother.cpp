@@ -47,9 +47,8 @@ void pin_endpoints(const Path3& points, Path3& out) {
   out.z[m - 1] = points.z[n - 1];
 }
 
-// Waypoints go in blocks of kBlock (the two maps below): each block's sums
-// stay in registers while the points are added, where a pass per point over
-// all waypoints would store and reload them.
+// The B-spline's waypoints go in blocks of kBlock (bspline4_map): each
+// block's sums stay in registers while its control points are added.
 constexpr int kBlock = kLanes;
 
 // Stores the first `lanes` of a block's sums at out[0..lanes).
@@ -62,24 +61,29 @@ inline void store_block(const Lanes& s, int lanes, double* __restrict out) {
 }
 
 // out = W * points with W stored column by column (wt[i * m + j], the weight of
-// point i in waypoint j, with kBlock readable doubles after the last): every
-// waypoint is w_0 p_0 + w_1 p_1 + ... in that order, the same bits on every
-// code path, summed by blocks of kBlock waypoints.
+// point i in waypoint j): for each input point one contiguous axpy over all
+// waypoints. It vectorises without reassociating any sum: every waypoint is
+// w_0 p_0 + w_1 p_1 + ... in that order, the same bits on every code path.
+// (Register-blocking over waypoints measured slower: with SSE2 on the Zen 4
+// of 2026-12-18; with blocks of 8 in registers on the Zen 5 of 2026-12-24,
+// 18 % faster at 16 x 70 and 30 % slower at 126 x 620, where the blocks read
+// the 625 kB matrix with a stride of m.)
 EVOPROG_VECTOR_CLONES void linear_map(const double* __restrict wt, int n, int m, const double* __restrict px,
                                       const double* __restrict py, const double* __restrict pz, double* __restrict ox,
                                       double* __restrict oy, double* __restrict oz) {
-  for (int j0 = 0; j0 < m; j0 += kBlock) {
-    Lanes w;
-    load_lanes(w, wt + j0);
-    Lanes sx = w * px[0], sy = w * py[0], sz = w * pz[0];
-    for (int i = 1; i < n; ++i) {
-      load_lanes(w, wt + static_cast<std::ptrdiff_t>(i) * m + j0);
-      sx = sx + w * px[i];
-      sy = sy + w * py[i];
-      sz = sz + w * pz[i];
+  for (int j = 0; j < m; ++j) {
+    ox[j] = wt[j] * px[0];
+    oy[j] = wt[j] * py[0];
+    oz[j] = wt[j] * pz[0];
+  }
+  for (int i = 1; i < n; ++i) {
+    const double* __restrict w = wt + static_cast<std::ptrdiff_t>(i) * m;
+    const double x = px[i], y = py[i], z = pz[i];
+    for (int j = 0; j < m; ++j) {
+      ox[j] += w[j] * x;
+      oy[j] += w[j] * y;
+      oz[j] += w[j] * z;
     }
-    const int lanes = std::min(kBlock, m - j0);
-    store_block(sx, lanes, ox + j0), store_block(sy, lanes, oy + j0), store_block(sz, lanes, oz + j0);
   }
 }
 
@@ -95,7 +99,6 @@ EVOPROG_VECTOR_CLONES void linear_map(const double* __restrict wt, int n, int m,
 // contiguous loads and no indexed ones; the loop over control points with
 // each one's run of waypoints (2026-12-22) stored and reloaded sums at
 // offsets that vary from one point to the next.
-
 EVOPROG_VECTOR_CLONES void bspline4_map(const int* __restrict lo, const int* __restrict hi, const double* __restrict wu,
                                         int m, const double* __restrict px, const double* __restrict py,
                                         const double* __restrict pz, double* __restrict ox, double* __restrict oy,
@@ -130,12 +133,10 @@ class LinearSmoother : public Smoother {
   }
 
  protected:
-  LinearSmoother(int n, int m)
-      : Smoother(n, m), wt_(static_cast<std::size_t>(n) * static_cast<std::size_t>(m) + kBlock, 0.0) {}
+  LinearSmoother(int n, int m) : Smoother(n, m), wt_(static_cast<std::size_t>(n) * static_cast<std::size_t>(m)) {}
   // Weight of input point i in waypoint j, stored at wt_[i * m + j]: the
-  // transpose of the m x N matrix, row-major, so that a block of waypoints
-  // is contiguous; kBlock zeros after the last row (linear_map reads whole
-  // blocks).
+  // transpose of the m x N matrix, row-major, so that smooth() runs over
+  // contiguous memory.
   double& weight(int j, int i) { return wt_[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_) + j]; }
 
  private:
