@@ -63,7 +63,10 @@ bool fit(const std::vector<CalibrationRun>& runs, int k, bool merged, double x[3
 
 }  // namespace
 
-ModelRates fit_scales(const std::vector<CalibrationRun>& runs) {
+namespace {
+
+/// The least-squares fit of the scales (fit_scales, before its last step).
+ModelRates fit_least_squares(const std::vector<CalibrationRun>& runs) {
   double x[3] = {0, 0, 0};
   if (fit(runs, 3, false, x)) return {x[0], x[1], x[2]};
   if (fit(runs, 2, true, x)) return {x[0], x[1]};
@@ -76,6 +79,33 @@ ModelRates fit_scales(const std::vector<CalibrationRun>& runs) {
     }
   const double one = den > 0 ? num / den : 1.0;
   return {one, one};
+}
+
+}  // namespace
+
+ModelRates fit_scales(const std::vector<CalibrationRun>& runs) {
+  ModelRates s = fit_least_squares(runs);
+  // The least squares of M / W − 1 price the runs short: where the runs
+  // spread around the model, their fit takes E[q] / E[q²] (q = M / W at one
+  // scale), which is 1 / (1 + CV²) of what makes the typical run's wall time
+  // its model time, 4-5 % for a spread of 20 % (docs/speed.md "The
+  // calibration's bias"). So the scales are multiplied by the median of W / M
+  // over the runs: the fit gives their proportions, the median their level.
+  std::vector<double> ratio;
+  for (const CalibrationRun& r : runs) {
+    const double m =
+        s.evaluation_scale * (r.evaluations - r.calls) + s.call() * r.calls + s.operator_scale * r.operators;
+    if (r.wall > 0 && m > 0) ratio.push_back(r.wall / m);
+  }
+  if (ratio.empty()) return s;
+  const auto mid = ratio.begin() + static_cast<std::ptrdiff_t>(ratio.size() / 2);
+  std::nth_element(ratio.begin(), mid, ratio.end());
+  double level = *mid;
+  if (ratio.size() % 2 == 0) level = 0.5 * (level + *std::max_element(ratio.begin(), mid));
+  s.evaluation_scale *= level;
+  s.operator_scale *= level;
+  if (s.call_scale > 0) s.call_scale *= level;
+  return s;
 }
 
 Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missions) {

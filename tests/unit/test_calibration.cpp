@@ -4,6 +4,8 @@
 // planner runs under them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -99,6 +101,27 @@ TEST(Calibration, FitsTheScalesThatExplainTheRuns) {
   EXPECT_DOUBLE_EQ(one.operator_scale, 2.0);
   EXPECT_DOUBLE_EQ(one.call(), 2.0);
   EXPECT_EQ(fit_scales({}), ModelRates{});
+}
+
+TEST(Calibration, TheTypicalRunTakesItsModelTime) {
+  // Runs spread by ±25 % around 0.7·(E − C) + 2.5·C + 1.3·O: the least
+  // squares in relative error alone would price them about 3 % short; the
+  // fitted scales put the median run's wall time at its model time.
+  std::vector<CalibrationRun> runs;
+  for (int i = 1; i <= 16; ++i) {
+    const double e = 1e-3 * i, c = e * (0.03 + 0.04 * ((i * 5) % 8)), o = 1e-3 * (17 - i) * (i % 3 + 1);
+    const double spread = std::exp(0.25 * std::sin(2.1 * i));
+    runs.push_back({spread * (0.7 * (e - c) + 2.5 * c + 1.3 * o), e, c, o});
+  }
+  const ModelRates s = fit_scales(runs);
+  std::vector<double> ratio;
+  for (const CalibrationRun& r : runs)
+    ratio.push_back(r.wall / (s.evaluation_scale * (r.evaluations - r.calls) + s.call() * r.calls +
+                              s.operator_scale * r.operators));
+  std::sort(ratio.begin(), ratio.end());
+  EXPECT_NEAR(0.5 * (ratio[7] + ratio[8]), 1.0, 1e-12);
+  EXPECT_GT(ratio.front(), 0.6);
+  EXPECT_LT(ratio.back(), 1.6);
 }
 
 TEST(Calibration, RecordedInThePlannerFileAndReadBack) {

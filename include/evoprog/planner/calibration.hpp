@@ -38,6 +38,9 @@ struct CalibrationRun {
 /// the normal equations. Runs that cannot tell the fixed part from the rest
 /// (no positive solution) give c = e and the same fit in two scales; runs that
 /// cannot tell the evaluations from the operators give one scale for all.
+/// Then every scale is multiplied by the median over the runs of W over the
+/// fitted model, so that the typical run's wall time is its model time (the
+/// least squares alone price spread runs short).
 ModelRates fit_scales(const std::vector<CalibrationRun>& runs);
 
 /// Measures on this machine, in about half a second on a Zen 5: planner
