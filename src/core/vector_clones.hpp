@@ -9,18 +9,3 @@
 #else
 #define EVOPROG_VECTOR_CLONES
 #endif
-
-namespace evoprog {
-
-/// Eight doubles as one value (the GCC and Clang vector extension): each
-/// code path lowers its operations element-wise to its own registers (one
-/// AVX-512, two AVX2 or four SSE2 registers), so they give the same bits on
-/// every path. Used for blocks of 8 waypoints.
-inline constexpr int kLanes = 8;
-using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
-
-/// v = p[0..kLanes) (any alignment). An out-parameter: a function that
-/// returned Lanes would pass them differently with and without AVX-512.
-inline void load_lanes(Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
-
-}  // namespace evoprog

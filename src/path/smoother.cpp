@@ -49,7 +49,15 @@ void pin_endpoints(const Path3& points, Path3& out) {
 
 // The B-spline's waypoints go in blocks of kBlock (bspline4_map): each
 // block's sums stay in registers while its control points are added.
-constexpr int kBlock = kLanes;
+constexpr int kBlock = 8;
+// kBlock doubles as one value (GCC's vector extension): each code path lowers
+// its operations element-wise to its own registers (one AVX-512, two AVX2 or
+// four SSE2 registers), so they give the same bits on every path.
+using Lanes = double __attribute__((vector_size(kBlock * sizeof(double))));
+
+// v = p[0..kBlock) (any alignment). An out-parameter: a function that
+// returned Lanes would pass them differently with and without AVX-512.
+inline void load_lanes(Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
 
 // Stores the first `lanes` of a block's sums at out[0..lanes).
 inline void store_block(const Lanes& s, int lanes, double* __restrict out) {

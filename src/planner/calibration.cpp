@@ -61,10 +61,6 @@ bool fit(const std::vector<CalibrationRun>& runs, int k, bool merged, double x[3
   return true;
 }
 
-}  // namespace
-
-namespace {
-
 /// The least-squares fit of the scales (fit_scales, before its last step).
 ModelRates fit_least_squares(const std::vector<CalibrationRun>& runs) {
   double x[3] = {0, 0, 0};
@@ -93,8 +89,7 @@ ModelRates fit_scales(const std::vector<CalibrationRun>& runs) {
   // over the runs: the fit gives their proportions, the median their level.
   std::vector<double> ratio;
   for (const CalibrationRun& r : runs) {
-    const double m =
-        s.evaluation_scale * (r.evaluations - r.calls) + s.call() * r.calls + s.operator_scale * r.operators;
+    const double m = s.model_s(r.evaluations, r.calls, r.operators);
     if (r.wall > 0 && m > 0) ratio.push_back(r.wall / m);
   }
   if (ratio.empty()) return s;
@@ -183,8 +178,7 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
   c.rates.evaluation_scale = std::max(c.rates.evaluation_scale, 0.1);
   c.rates.operator_scale = std::max(c.rates.operator_scale, 0.1);
   if (c.rates.call_scale > 0) c.rates.call_scale = std::max(c.rates.call_scale, 0.1);
-  c.evaluation_s =
-      c.rates.evaluation_scale * (c.reference_evaluation_s - c.reference_call_s) + c.rates.call() * c.reference_call_s;
+  c.evaluation_s = c.rates.model_s(c.reference_evaluation_s, c.reference_call_s, 0);
   return c;
 }
 

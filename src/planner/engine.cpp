@@ -97,10 +97,7 @@ double Planner::elapsed_s() const {
 }
 
 double Planner::model_time_s() const {
-  const double operators = work_.reference_s() * rates_.operator_scale;
-  if (rates_.call() == rates_.evaluation_scale) return evaluation_model_s() * rates_.evaluation_scale + operators;
-  const double calls = call_model_s();
-  return (evaluation_model_s() - calls) * rates_.evaluation_scale + calls * rates_.call() + operators;
+  return rates_.model_s(evaluation_model_s(), call_model_s(), work_.reference_s());
 }
 
 double Planner::call_model_s() const { return static_cast<double>(state_.evaluations) * problem_->reference_call_s(); }

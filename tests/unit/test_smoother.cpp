@@ -326,10 +326,10 @@ TEST(SmootherBSpline, LocalSupport) {
 }
 
 // Bezier, B-spline and RTS are linear maps: a unit point gives its column of
-// weights, the weights of every waypoint sum to 1, and every waypoint of any input is the sum of weight times point
-// in the order of the points, to the bit (terms of weight 0 add ±0, which
-// leaves a non-zero sum as it is). Sizes on either side of the smoothers'
-// blocks of waypoints and of the B-spline's runs.
+// weights, the weights of every waypoint sum to 1, and every waypoint of any
+// input is the sum of weight times point in the order of the points, to the
+// bit (terms of weight 0 add ±0, which leaves a non-zero sum as it is). Sizes
+// on either side of the B-spline's blocks of 8 waypoints and of its runs.
 TEST(SmootherLinear, EveryWaypointIsTheOrderedSumOfItsWeights) {
   for (SmootherKind kind : {SmootherKind::Bezier, SmootherKind::BSpline, SmootherKind::Rts})
     for (int n : {3, 4, 5, 7, 16, 41})

@@ -114,6 +114,13 @@ struct ModelRates {
   /// operator_scale · O to the bit, as before the field existed.
   double call_scale = 0;
   double call() const { return call_scale > 0 ? call_scale : evaluation_scale; }
+  /// Model time of work priced at the reference rates: evaluations (their
+  /// fixed part `calls` within them) and operators.
+  double model_s(double evaluations, double calls, double operators) const {
+    const double o = operators * operator_scale;
+    if (call() == evaluation_scale) return evaluations * evaluation_scale + o;
+    return (evaluations - calls) * evaluation_scale + calls * call() + o;
+  }
   /// Equal when they give every run the same model time (call_scale 0 is evaluation_scale).
   friend bool operator==(const ModelRates& a, const ModelRates& b) {
     return a.evaluation_scale == b.evaluation_scale && a.operator_scale == b.operator_scale && a.call() == b.call();
