@@ -65,6 +65,8 @@ int cmd_bench_latency(const LatencyArgs& a) {
   fmt::print("wall/model {:.2f} (medians)\n", r.model_p50_s > 0 ? r.wall_p50_s / r.model_p50_s : 0.0);
   fmt::print("success    {:.1f} %  ({:.0f} evaluations per run)\n", r.success_rate * 100, r.mean_evaluations);
   fmt::print("strict     {:.1f} %  (and no segment across a no-fly zone)\n", r.strict_success_rate * 100);
+  fmt::print("fitness    mean {:.4f}  median {:.4f}  (F of the paths; of the successes: {})\n", r.fitness_mean,
+             r.fitness_median, r.runs > r.failures ? fmt::format("mean {:.4f}", r.success_fitness_mean) : "none");
   if (r.failures > 0) {
     const auto& f = r.failed_by;
     fmt::print("failed     {} runs, violating climb {}, glide {}, min_height {}, no_fly {}, range {}\n", r.failures,

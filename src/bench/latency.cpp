@@ -44,6 +44,8 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
     r.cpu_s.push_back(thread_cpu_s() - c0);
     r.wall_s.push_back(p.time_s);
     r.model_s.push_back(p.model_time_s);
+    r.fitness.push_back(p.eval.fitness);
+    if (p.eval.success) r.success_fitness_mean += p.eval.fitness;
     successes += p.eval.success ? 1 : 0;
     strict += is_strict_success(p.eval) ? 1 : 0;
     if (!p.eval.success) {
@@ -68,6 +70,11 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
   r.success_rate = successes / static_cast<double>(r.runs);
   r.strict_success_rate = strict / static_cast<double>(r.runs);
   r.mean_evaluations = evaluations / r.runs;
+  double sum = 0;
+  for (double f : r.fitness) sum += f;
+  r.fitness_mean = sum / r.runs;
+  r.fitness_median = percentile(r.fitness, 0.5);
+  r.success_fitness_mean = successes > 0 ? r.success_fitness_mean / successes : 0.0;
   return r;
 }
 

@@ -1,11 +1,14 @@
 // `bench latency`'s counts (bench/latency.hpp): its success, strict success
-// and per-constraint failure counts are those of the same plans made one by
-// one, so a user reading "failed ... glide 12" can trust what fails. No time
-// is asserted (docs/speed.md: speed goals live in the bench target).
+// and per-constraint failure counts, and its F summaries, are those of the
+// same plans made one by one, so a user reading "failed ... glide 12" can
+// trust what fails. No time is asserted (docs/speed.md: speed goals live in
+// the bench target).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "evoprog/api/plan.hpp"
 #include "evoprog/bench/latency.hpp"
@@ -26,10 +29,14 @@ TEST(Latency, CountsWhatTheRunsFailOn) {
 
   int successes = 0, strict = 0, failures = 0;
   std::array<int, 5> by{};
+  std::vector<double> fitness;
+  double success_fitness = 0;
   for (int i = 0; i < opt.runs; ++i) {
     const PlanResult p = plan(ga, cost, scenario->name, opt.first_seed + static_cast<std::uint64_t>(i), opt.budget);
     successes += p.eval.success ? 1 : 0;
     strict += p.eval.success && p.eval.no_fly_segments == 0 ? 1 : 0;
+    fitness.push_back(p.eval.fitness);
+    if (p.eval.success) success_fitness += p.eval.fitness;
     if (p.eval.success) continue;
     ++failures;
     const auto g = p.eval.g.as_array();
@@ -44,6 +51,16 @@ TEST(Latency, CountsWhatTheRunsFailOn) {
   EXPECT_DOUBLE_EQ(r.strict_success_rate, strict / 16.0);
   EXPECT_LE(r.strict_success_rate, r.success_rate);
   EXPECT_EQ(r.failed_by, by);
+  // F: the same paths' fitness, run by run, and its summaries.
+  EXPECT_EQ(r.fitness, fitness);
+  double sum = 0;
+  for (double f : fitness) sum += f;
+  EXPECT_DOUBLE_EQ(r.fitness_mean, sum / 16.0);
+  std::vector<double> sorted = fitness;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_DOUBLE_EQ(r.fitness_median, sorted[7]);  // the nearest rank of 0.5 among 16
+  ASSERT_GT(successes, 0) << "the GA should succeed on some seeds of case4";
+  EXPECT_DOUBLE_EQ(r.success_fitness_mean, success_fitness / successes);
   int counted = 0;
   for (int n : r.failed_by) counted += n;
   EXPECT_GE(counted, r.failures);  // each failed run counts under at least one constraint

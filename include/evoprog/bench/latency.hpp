@@ -46,8 +46,13 @@ struct LatencyReport {
   /// violates two counts under both. What a planner fails on, at a glance.
   std::array<int, 5> failed_by{};
   double mean_evaluations = 0;
-  int deadline_stops = 0;                      ///< runs that ended at the hard deadline
-  std::vector<double> wall_s, model_s, cpu_s;  ///< per run, in seed order
+  int deadline_stops = 0;  ///< runs that ended at the hard deadline
+  /// F of the returned paths (the weighted objectives, paper eq. `fitness`):
+  /// mean and median over all runs, and the mean over the successful ones (0
+  /// when none succeeded), so that two planners of the same SR compare on
+  /// what their paths cost.
+  double fitness_mean = 0, fitness_median = 0, success_fitness_mean = 0;
+  std::vector<double> wall_s, model_s, cpu_s, fitness;  ///< per run, in seed order
 };
 
 /// Plans `options.runs` times through plan() (api/plan.hpp) and summarises.
