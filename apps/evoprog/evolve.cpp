@@ -257,8 +257,9 @@ void add_evolution_flags(CLI::App& sub, EvolveArgs& a, bool adapt) {
   sub.add_flag("--resume", a.resume, "Continue from --checkpoint FILE");
   auto* calibrate =
       sub.add_flag("--calibrate", a.calibrate,
-                   "Measure once, on the missions to evolve, what an evaluation and operator work cost on this "
-                   "machine and use it as the model time (written into planner.json; one process only)");
+                   "Measure, on the missions to evolve, what an evaluation and operator work cost on this machine "
+                   "and use it as the model time (written into planner.json; one process only); measured again "
+                   "when the generations end, the faster machine's rates are kept");
   sub.add_option("--model-rates", a.model_rates,
                  "Use the rates of model time in this file (written by `evoprog calibrate`, e.g. on the machine that "
                  "will fly the planner): the same genome from the same seed and rates")
@@ -303,6 +304,11 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   req.onboard_name = onboard_name;
   req.rescore_onboard = adapt;
   req.cancel = &g_cancel;
+  if (a.calibrate) {
+    // Measured again once the generations end; the faster machine's rates win (EvolveRequest::recalibrate).
+    req.calibration = calibration;
+    req.recalibrate = [&costs = req.missions.costs] { return calibrate(costs); };
+  }
   const EvolveMissions& m = req.missions;
 
   if (lead && !a.quiet) {
@@ -354,7 +360,7 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   }
 
   EvolutionRun evolved;
-  if (adapt || !a.map.empty() || !a.view.empty()) evolved = run_as_evolved(best, m.costs[0], opt);
+  if (adapt || !a.map.empty() || !a.view.empty()) evolved = run_as_evolved(best, m.costs[0], pf.options);
   std::vector<std::string> wrote;
   if (!a.output.empty()) save_planner_file(pf, a.output), wrote.push_back(a.output);
   if (!a.log.empty()) save_convergence_csv(ev.log, a.log), wrote.push_back(a.log);
@@ -391,6 +397,11 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   fmt::print("             {}\n", genome_to_string(best));
   print_score("evolution", pf.evolution);
   print_score("rescored", rescored);
+  if (ev.recalibration)
+    fmt::print("recalibrated {} (its runs {:.0f} ms, the first calibration's {:.0f} ms): {}\n",
+               rates_text(ev.recalibration->rates), ev.recalibration->planner_s * 1e3, calibration.planner_s * 1e3,
+               ev.recalibrated ? "the re-scoring and the planner file took these rates"
+                               : "the first calibration's rates kept");
   if (adapt) {
     fmt::print("\nPerformance measures on {} (one run each; SR and mean F over {} fresh seeds per mission; time: {})\n",
                m.scenarios[0]->name, opt.final_repeats, time_mode_name(opt.time));

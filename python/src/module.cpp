@@ -535,13 +535,16 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
     }
   }
 
-  // calibrate=True: this machine's rates of model time, measured once on the
-  // missions (as `evoprog evolve --calibrate`; planner/calibration.hpp).
+  // calibrate=True: this machine's rates of model time, measured on the
+  // missions (as `evoprog evolve --calibrate`; planner/calibration.hpp), and
+  // again before the re-scoring.
   if (calibrate_rates && !model_rates.is_none())
     throw ConfigError("calibrate, model_rates: give one (calibrate measures the rates, model_rates reads them)");
+  std::optional<Calibration> first;
   if (calibrate_rates) {
     py::gil_scoped_release release;
-    opt.model_rates = calibrate(costs).rates;
+    first = calibrate(costs);
+    opt.model_rates = first->rates;
   }
   // model_rates="rates.json": the rates `evoprog calibrate` (or evoprog.calibrate) wrote.
   if (!model_rates.is_none()) opt.model_rates = load_rates_file(fspath(model_rates)).rates;
@@ -569,6 +572,11 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
   Evolved e;
   {
     py::gil_scoped_release release;
+    // Measured again, the faster machine's rates for the re-scoring (as `evolve --calibrate`, api/evolve.hpp).
+    if (first) {
+      const Calibration again = calibrate(costs);
+      if (faster_machine(again, *first)) prog.set_model_rates(again.rates);
+    }
     const auto [best, rescored] = prog.finalize(opt.final_candidates, opt.final_repeats);
     e.file.genome = best;
     e.file.rescored = rescored;
@@ -582,6 +590,7 @@ Evolved evolve_py(const py::handle& scenarios, double budget_s, std::optional<in
   e.file.missions = static_cast<int>(costs.size());
   e.file.generations = prog.generation();
   e.file.options = opt;
+  e.file.options.model_rates = prog.options().model_rates;
   e.file.version = EVOPROG_VERSION;
   e.log = prog.log();
   return e;
@@ -924,8 +933,9 @@ PYBIND11_MODULE(evoprog, m) {
         py::arg("progress") = py::none(),
         "The Evolutionary Programmer (paper section IV; as `evoprog evolve`): evolves the planner genome that suits "
         "the scenarios best. scenarios: None, a path or Scenario, or a list of them; generations: 30 by default, "
-        "until budget_s when only budget_s is given; calibrate: measure this machine's rates of model time once, "
-        "on the missions (as `evoprog evolve --calibrate`); model_rates: a rates file of `evoprog calibrate` or "
+        "until budget_s when only budget_s is given; calibrate: measure this machine's rates of model time on the "
+        "missions, and again when the generations end, keeping the faster machine's (as `evoprog evolve "
+        "--calibrate`); model_rates: a rates file of `evoprog calibrate` or "
         "evoprog.calibrate to evolve under (as `--model-rates`); progress(record) is called "
         "after every generation with a dict (generation, best_f_ep, ...); returning False stops the evolution. "
         "Returns an Evolved.");

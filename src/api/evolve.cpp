@@ -197,6 +197,16 @@ Evolved evolve(const EvolveRequest& req, EvolveObserver& observer) {
   pf.missions = static_cast<int>(req.missions.costs.size());
   pf.options = opt;
   pf.version = EVOPROG_VERSION;
+  if (!out.interrupted && req.calibration && req.recalibrate && req.cluster.size == 1) {
+    // The second calibration, with the evaluator's threads idle (EvolveRequest::recalibrate).
+    const double t0 = wall_s();
+    observer.phase("recalibrating", 0, 1, 0);
+    out.recalibration = req.recalibrate();
+    observer.phase("recalibrating", 1, 1, wall_s() - t0);
+    out.recalibrated = faster_machine(*out.recalibration, *req.calibration);
+    if (out.recalibrated) prog.set_model_rates(out.recalibration->rates);
+    pf.options.model_rates = prog.options().model_rates;
+  }
   if (!out.interrupted) {
     // The result, robust against luck: the best genomes of the evolution are
     // re-scored on fresh seeds and the best of them is reported (collective).

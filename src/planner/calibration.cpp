@@ -182,4 +182,8 @@ Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missi
   return c;
 }
 
+bool faster_machine(const Calibration& again, const Calibration& first) {
+  return again.planner_s > 0 && again.planner_s < kRecalibrationFaster * first.planner_s;
+}
+
 }  // namespace evoprog

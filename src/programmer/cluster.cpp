@@ -123,6 +123,8 @@ class MpiEvaluator final : public GenomeEvaluator {
   }
 
   std::string name() const override { return fmt::format("mpi ({} ranks, {} each)", size_, local_->name()); }
+  /// Every rank must set the same rates at the same point (as evaluate()).
+  void set_model_rates(const ModelRates& rates) override { local_->set_model_rates(rates); }
 
  private:
   std::unique_ptr<GenomeEvaluator> local_;

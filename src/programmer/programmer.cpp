@@ -187,6 +187,7 @@ class SerialEvaluator final : public GenomeEvaluator {
       if (!cancel_requested()) out[i] = score_genome(g[i], missions_, seeds.at(i), repeats, opt_);
   }
   std::string name() const override { return "serial"; }
+  void set_model_rates(const ModelRates& rates) override { opt_.model_rates = rates; }
 
  private:
   std::vector<std::shared_ptr<const CostModel>> missions_;
@@ -235,6 +236,11 @@ struct ProgrammerSnapshot {
 void Programmer::set_cancel(const std::atomic<bool>* flag) {
   cancel_ = flag;
   eval_.set_cancel(flag);
+}
+
+void Programmer::set_model_rates(const ModelRates& rates) {
+  opt_.model_rates = rates;
+  eval_.set_model_rates(rates);
 }
 
 bool Programmer::discard_if_cancelled(const ProgrammerSnapshot& b) {

@@ -54,6 +54,7 @@ class ThreadEvaluator final : public GenomeEvaluator {
                               opt_);
   }
   std::string name() const override { return "threads"; }
+  void set_model_rates(const ModelRates& rates) override { opt_.model_rates = rates; }
 
  private:
   std::vector<std::shared_ptr<const CostModel>> missions_;

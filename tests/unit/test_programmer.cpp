@@ -173,6 +173,7 @@ class LuckEvaluator final : public GenomeEvaluator {
     }
   }
   std::string name() const override { return "luck"; }
+  void set_model_rates(const ModelRates& rates) override { opt_.model_rates = rates; }
   int calls = 0;
 
  private:
@@ -253,6 +254,7 @@ class RecordingEvaluator final : public GenomeEvaluator {
     }
   }
   std::string name() const override { return "recording"; }
+  void set_model_rates(const ModelRates& rates) override { opt_.model_rates = rates; }
   int missions = 1;         ///< every genome runs `repeats` times on each of them
   bool sleep_runs = false;  ///< take as long in wall time as the runs it reports
   std::vector<std::uint64_t> seen, seeds;

@@ -5,12 +5,15 @@
 // and the planner file. See docs/programmer.md and docs/robustness.md.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "evoprog/evaluation/cost_model.hpp"
+#include "evoprog/planner/calibration.hpp"
 #include "evoprog/planner/path_planner.hpp"
 #include "evoprog/programmer/cluster.hpp"
 #include "evoprog/programmer/programmer.hpp"
@@ -74,6 +77,17 @@ struct EvolveRequest {
   std::string onboard_name;                   ///< the on-board planner's registry name ("" = a genome)
   bool rescore_onboard = false;               ///< adapt: also re-score the on-board genome on fresh seeds
   const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by a signal handler) to interrupt the run
+  /// evolve --calibrate: the calibration that options.model_rates come from,
+  /// and how to measure it again (calibrate() on the same missions). Once the
+  /// generations end, evolve() measures it again; when the same calibration
+  /// runs now take less than kRecalibrationFaster of their first wall time
+  /// (the machine was slow when the first was taken, as a shared machine is
+  /// for minutes at a time), the re-scoring, the race and the planner file
+  /// take the second calibration's rates (faster_machine(),
+  /// planner/calibration.hpp; docs/speed.md "A second calibration"). One
+  /// process only, as --calibrate.
+  std::optional<Calibration> calibration;
+  std::function<Calibration()> recalibrate;
 };
 
 /// What an evolution gives.
@@ -85,6 +99,10 @@ struct Evolved {
   std::vector<GenerationRecord> log;
   long evaluations = 0;
   std::string resumed_from;  ///< the checkpoint file the run resumed from ("" = a fresh run)
+  /// The second calibration (EvolveRequest::recalibrate), when one was taken,
+  /// and whether its rates replaced the first's.
+  std::optional<Calibration> recalibration;
+  bool recalibrated = false;
 };
 
 /// The on-board planner of an evolution from its text: a genome (hex "0x..."

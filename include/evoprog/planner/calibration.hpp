@@ -56,4 +56,17 @@ ModelRates fit_scales(const std::vector<CalibrationRun>& runs);
 /// maps with 30 threats to 1.42 without any). Each scale is at least 0.1.
 Calibration calibrate(const std::vector<std::shared_ptr<const CostModel>>& missions = {});
 
+/// The share of a calibration's wall time under which another calibration of
+/// the same missions (the same runs: fixed genomes and seeds, 10 ms of model
+/// time at the reference rates) says this machine is faster now: 5 %, so that
+/// a steady machine keeps the rates its genomes were scored under.
+inline constexpr double kRecalibrationFaster = 0.95;
+
+/// True when the calibration runs of `again` took less than
+/// kRecalibrationFaster of `first`'s wall time: `first` was measured while
+/// the machine was slow, as a shared machine is for minutes at a time
+/// (evolve's second calibration, api/evolve.hpp; docs/speed.md "A second
+/// calibration").
+bool faster_machine(const Calibration& again, const Calibration& first);
+
 }  // namespace evoprog

@@ -88,6 +88,9 @@ class GenomeEvaluator {
     evaluate(genomes, std::vector<std::uint64_t>(genomes.size(), seed_base), repeats, out);
   }
   virtual std::string name() const = 0;
+  /// The rates of model time its planner runs take from now on (evolve's
+  /// second calibration, api/evolve.hpp); the options' model_rates until then.
+  virtual void set_model_rates(const ModelRates& rates) = 0;
   /// A decision all processes must share (the wall-time budget): the cluster
   /// evaluator makes it true on every rank when it is true on any; one process
   /// keeps its own flag. Called by every rank at the same point.
@@ -198,6 +201,9 @@ class Programmer {
   bool started() const { return started_; }
 
   const ProgrammerOptions& options() const { return opt_; }
+  /// Runs from now on take these rates of model time (options().model_rates
+  /// and the evaluator's): evolve's second calibration, before the re-scoring.
+  void set_model_rates(const ModelRates& rates);
   int generation() const { return generation_; }
   const std::vector<std::uint64_t>& cluster() const { return cluster_; }
   const std::vector<GenomeScore>& scores() const { return scores_; }
