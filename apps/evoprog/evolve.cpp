@@ -398,9 +398,10 @@ int cmd_evolve(const EvolveArgs& a, const ClusterContext& ctx, bool adapt) {
   print_score("evolution", pf.evolution);
   print_score("rescored", rescored);
   if (ev.recalibration)
-    fmt::print("recalibrated {} (its runs {:.0f} ms, the first calibration's {:.0f} ms): {}\n",
+    fmt::print("recalibrated {} (its runs {:.0f} ms; the first calibration's {:.0f} ms, {}): {}\n",
                rates_text(ev.recalibration->rates), ev.recalibration->planner_s * 1e3, calibration.planner_s * 1e3,
-               ev.recalibrated ? "the re-scoring and the planner file took these rates"
+               rates_text(calibration.rates),
+               ev.recalibrated ? "the re-scoring and the planner file took the second rates"
                                : "the first calibration's rates kept");
   if (adapt) {
     fmt::print("\nPerformance measures on {} (one run each; SR and mean F over {} fresh seeds per mission; time: {})\n",

@@ -137,6 +137,11 @@ check_fails "bad rates file" "$ep evolve $tiny --model-rates $tmp/rates-bad.json
 check_fails "missing rates file" "$ep evolve $tiny --model-rates $tmp/none.json --output $tmp/no.json" "none.json"
 check_fails "rates and calibrate" "$ep evolve $tiny --model-rates $tmp/rates-fixed.json --calibrate" "excludes"
 [ ! -e "$tmp/no.json" ] || { echo "FAIL wrote a planner from a bad rates file"; fail=1; }
+# --calibrate measures twice, at the start and when the generations end, and
+# says which rates the planner file took (docs/speed.md "A second calibration").
+check "evolve --calibrate" "$ep evolve $tiny --generations 1 --final-race 0 --calibrate --output $tmp/cal.json"
+grep -q "^recalibrated evaluations x.*the first calibration's .* ms, evaluations x" "$tmp/out" ||
+  { echo "FAIL recalibration output"; cat "$tmp/out"; fail=1; }
 
 # adapt: the comparison table.
 check "adapt" "$ep adapt --generations 2 --cluster 4 --repeats 1 --final-repeats 2 --seed 5 --output $tmp/adapt.json --map $tmp/adapt.svg"
