@@ -1,8 +1,9 @@
 #pragma once
 // The calibrated model (issue 10, docs/speed.md): what one evaluation and one
-// unit of operator work cost on this machine, measured once at the start of
-// an evolution (`evolve --calibrate`), so that the model time a planner is
-// evolved under (docs/programmer.md) is this machine's wall time.
+// unit of operator work cost on this machine, measured at the start of an
+// evolution (`evolve --calibrate`) and again at its end (faster_machine()),
+// so that the model time a planner is evolved under (docs/programmer.md) is
+// this machine's wall time.
 #include <memory>
 #include <string>
 #include <vector>
