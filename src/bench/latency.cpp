@@ -34,7 +34,7 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
   LatencyReport r;
   r.runs = std::max(0, options.runs);
   int successes = 0, strict = 0;
-  double evaluations = 0;
+  double evaluations = 0, fitness = 0, success_fitness = 0;
   const std::string name = cost->mission().scenario().name;
   for (int w = 1; w <= options.warmup; ++w)
     (void)plan(planner, cost, name, options.first_seed - static_cast<std::uint64_t>(w), options.budget);
@@ -45,7 +45,8 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
     r.wall_s.push_back(p.time_s);
     r.model_s.push_back(p.model_time_s);
     r.fitness.push_back(p.eval.fitness);
-    if (p.eval.success) r.success_fitness_mean += p.eval.fitness;
+    fitness += p.eval.fitness;
+    if (p.eval.success) success_fitness += p.eval.fitness;
     successes += p.eval.success ? 1 : 0;
     strict += is_strict_success(p.eval) ? 1 : 0;
     if (!p.eval.success) {
@@ -70,11 +71,9 @@ LatencyReport measure_latency(const ResolvedPlanner& planner, const std::shared_
   r.success_rate = successes / static_cast<double>(r.runs);
   r.strict_success_rate = strict / static_cast<double>(r.runs);
   r.mean_evaluations = evaluations / r.runs;
-  double sum = 0;
-  for (double f : r.fitness) sum += f;
-  r.fitness_mean = sum / r.runs;
+  r.fitness_mean = fitness / r.runs;
   r.fitness_median = percentile(r.fitness, 0.5);
-  r.success_fitness_mean = successes > 0 ? r.success_fitness_mean / successes : 0.0;
+  r.success_fitness_mean = successes > 0 ? success_fitness / successes : 0.0;
   return r;
 }
 
